@@ -1,0 +1,27 @@
+"""Exceptions raised on bad input: each names what is wrong and what is valid."""
+
+from __future__ import annotations
+
+
+class NatmetricInputError(ValueError):
+    """Base class for every bad-input error natmetric raises."""
+
+
+class SingularMapError(NatmetricInputError):
+    """The Jacobian of a Lagrangian map r(xi) vanishes identically."""
+
+
+class MetricShapeError(NatmetricInputError):
+    """A metric is not a square n_d x n_d matrix."""
+
+
+class NotSymmetricError(NatmetricInputError):
+    """A metric is not symmetric."""
+
+
+class DeterminantError(NatmetricInputError):
+    """A natural metric does not have unit determinant (r2)."""
+
+
+class LabelCountError(NatmetricInputError):
+    """The number of labels does not match n_d (or the map's components)."""

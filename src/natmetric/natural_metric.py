@@ -1,0 +1,139 @@
+"""Parametrized natural metrics g^nat_ij with unit determinant, (g1) and (r2).
+
+The paper's 2-D form (g1) is an L D L^T factorization: L unit lower-triangular
+(the shears), D diagonal with det D = 1.  :func:`ldlt` builds that for any n_d
+with n_d (n_d + 1)/2 - 1 parameters: ``a1 .. a_{n-1}`` in
+D = diag(e^-a1, ..., e^-a_{n-1}, e^{a1 + ... + a_{n-1}}) and ``l_ij`` (i > j)
+in L.  In 2-D, a1 is the paper's alpha and l21 = beta e^alpha (checked in
+derivations/slope_reduction.py).  :meth:`NaturalMetric.from_matrix` accepts any
+symmetric matrix and checks it.
+
+Which form of (r2) is assumed: det g_nat = 1 holds only for volume-preserving
+labels (det g = 1, (k6b)); the label-independent statement is
+det(g_nat g^-1) = 1.  Every metric built here has det g_nat = 1 and so is meant
+for labels with det g = 1, as in the paper.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import sympy as sp
+
+from natmetric.algebra import exact_zero, jet_symbols, random_point
+from natmetric.errors import DeterminantError, MetricShapeError, NotSymmetricError
+from natmetric.geometry import check_dimension
+
+
+@dataclass(frozen=True)
+class NaturalMetric:
+    """A natural metric g^nat_ij(params) and its inverse g_nat^ij, (e1), (g1.inv)."""
+
+    matrix: sp.Matrix
+    inverse: sp.Matrix
+    params: tuple[sp.Symbol, ...]
+    name: str = "natural metric"
+
+    @property
+    def n_d(self) -> int:
+        return self.matrix.shape[0]
+
+    def subs(self, mapping: dict) -> NaturalMetric:
+        """The same metric with its parameters replaced (e.g. by fields alpha(zeta, t))."""
+        params = tuple(sp.sympify(p).subs(mapping) for p in self.params)
+        return NaturalMetric(self.matrix.subs(mapping), self.inverse.subs(mapping),
+                             params, self.name)
+
+    @classmethod
+    def from_matrix(
+        cls, matrix: sp.MatrixBase, params: Sequence[sp.Symbol] = (), name: str = "user metric"
+    ) -> NaturalMetric:
+        """Validate a user-given natural metric: square, symmetric, det 1 where decidable.
+
+        The determinant is decided exactly when cheap rewrites close it, and
+        otherwise at seeded random parameter values (a value away from 1 there
+        is a definite failure).
+        """
+        m = sp.Matrix(matrix)
+        rows, cols = m.shape
+        if rows != cols:
+            raise MetricShapeError(f"a metric must be square, got a {rows}x{cols} matrix")
+        check_dimension(rows)
+        bad = [(i, j) for i in range(rows) for j in range(i + 1, rows)
+               if not exact_zero(m[i, j] - m[j, i])]
+        if bad:
+            i, j = bad[0]
+            raise NotSymmetricError(
+                f"a metric must be symmetric: entry [{i},{j}] = {m[i, j]} differs from "
+                f"[{j},{i}] = {m[j, i]}"
+            )
+        det = m.det(method="berkowitz")
+        _require_unit_det(det)
+        inverse = m.adjugate() if exact_zero(det - 1) else m.adjugate() / det
+        return cls(m, inverse, tuple(params), name)
+
+
+def _require_unit_det(det: sp.Expr) -> None:
+    """Raise :class:`DeterminantError` unless det == 1 (exactly, or at random points)."""
+    if exact_zero(det - 1):
+        return
+    if det.is_number:
+        raise DeterminantError(f"a natural metric must have det g_nat = 1 (r2); det = {det}")
+    jets = jet_symbols([det])
+    d = det.xreplace(jets)
+    syms = sorted(d.free_symbols, key=sp.default_sort_key)
+    rng = random.Random(11)
+    for _ in range(3):
+        pt = random_point(syms, rng, -1.0, 1.0)
+        val = complex(d.evalf(30, subs=pt))
+        if abs(val - 1) > 1e-20:
+            where = ", ".join(f"{s}={float(v):.3g}" for s, v in pt.items())
+            raise DeterminantError(
+                f"a natural metric must have det g_nat = 1 (r2); det = {sp.sstr(det)} "
+                f"equals {val.real:.6g} at {where}"
+            )
+
+
+def ldlt(n_d: int, prefix_d: str = "a", prefix_l: str = "l") -> NaturalMetric:
+    """General det-1 natural metric L D L^T with n_d (n_d + 1)/2 - 1 parameters.
+
+    D = diag(e^-a1, ..., e^-a_{n-1}, e^{a1+...+a_{n-1}}), L unit lower-triangular
+    with L[i, j] = l_{i+1, j+1} for i > j.  The inverse L^-T D^-1 L^-1 is exact.
+    """
+    check_dimension(n_d)
+    a = [sp.Symbol(f"{prefix_d}{k + 1}", real=True) for k in range(n_d - 1)]
+    diag = [sp.exp(-ak) for ak in a] + [sp.exp(sum(a))]
+    shears: list[sp.Symbol] = []
+    L = sp.eye(n_d)
+    for i in range(n_d):
+        for j in range(i):
+            s = sp.Symbol(f"{prefix_l}{i + 1}{j + 1}", real=True)
+            L[i, j] = s
+            shears.append(s)
+    D = sp.diag(*diag)
+    D_inv = sp.diag(*[1 / d for d in diag])
+    L_inv = L.adjugate()  # det L = 1
+    matrix = (L * D * L.T).applyfunc(sp.expand)
+    inverse = (L_inv.T * D_inv * L_inv).applyfunc(sp.expand)
+    return NaturalMetric(matrix, inverse, (*a, *shears), f"LDL^T (n_d={n_d})")
+
+
+def ldlt_factors(nat: NaturalMetric) -> tuple[sp.Matrix, sp.Matrix]:
+    """(L, D) of a metric built by :func:`ldlt` (read back from its parameters)."""
+    n = nat.n_d
+    a = nat.params[: n - 1]
+    shears = iter(nat.params[n - 1:])
+    L = sp.eye(n)
+    for i in range(n):
+        for j in range(i):
+            L[i, j] = next(shears)
+    D = sp.diag(*([sp.exp(-ak) for ak in a] + [sp.exp(sum(a))]))
+    return L, D
+
+
+def paper_g1(alpha: sp.Expr, beta: sp.Expr) -> NaturalMetric:
+    """The paper's 2-D natural metric (g1): [[e^-alpha, beta], [beta, (1+beta^2) e^alpha]]."""
+    m = sp.Matrix([[sp.exp(-alpha), beta], [beta, (1 + beta**2) * sp.exp(alpha)]])
+    return NaturalMetric.from_matrix(m, (alpha, beta), "(g1)")
