@@ -22,6 +22,9 @@ from sympy.core.function import AppliedUndef
 
 DEFAULT_DPS = 40
 DEFAULT_POINTS = 3
+#: Entries larger than this (sympy operation count) skip the exact attempt in
+#: ``compare(method="auto")``: ``cancel`` on a generic 3-D map takes tens of seconds.
+EXACT_OPS_LIMIT = 400
 
 
 @dataclass(frozen=True)
@@ -132,6 +135,10 @@ def numeric_zero(
     return Verdict(True, label, float(worst))
 
 
+def _too_big(a: sp.Basic, b: sp.Basic) -> bool:
+    return sp.count_ops(a) + sp.count_ops(b) > EXACT_OPS_LIMIT
+
+
 def compare(
     derived: sp.Basic | sp.MatrixBase | Iterable,
     printed: sp.Basic | sp.MatrixBase | Iterable,
@@ -141,15 +148,17 @@ def compare(
     """Compare ``derived`` with ``printed`` entrywise.
 
     ``method``: ``"symbolic"`` (exact rewrites only), ``"numeric"`` (random
-    points only) or ``"auto"`` (exact first; entries it cannot close are
-    checked numerically and the verdict says so).
+    points only) or ``"auto"`` (exact first for entries of at most
+    :data:`EXACT_OPS_LIMIT` operations; larger entries, and those the rewrites
+    cannot close, are checked numerically and the verdict says so).
     """
     a, b = _as_list(derived), _as_list(printed)
     if len(a) != len(b):
         return Verdict(False, f"shape mismatch ({len(a)} vs {len(b)} entries)")
     if method == "numeric":
         return numeric_zero(a, b, **numeric_options)
-    open_idx = [k for k in range(len(a)) if not exact_zero(sp.sympify(a[k]) - sp.sympify(b[k]))]
+    open_idx = [k for k in range(len(a))
+                if _too_big(a[k], b[k]) or not exact_zero(sp.sympify(a[k]) - sp.sympify(b[k]))]
     if not open_idx:
         return Verdict(True, "symbolic (exact)")
     if method == "symbolic":
