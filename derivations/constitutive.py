@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from natmetric import symbols as sy
+from natmetric.algebra import adjugate_plain, det_plain
 from natmetric.constitutive import (
     Bingham,
     K_r3,
@@ -25,7 +26,7 @@ def check_r3(rec: Record) -> None:
     for n in (1, 2, 3):
         d = derive_K(n)
         A = d.gnat_inv
-        A_inv = A.adjugate() / A.det(method="berkowitz")
+        A_inv = adjugate_plain(A) / det_plain(A)
         if n == 2:
             rec.show("K (n_d=2, A = g_nat^ij, B = g^ij)", d.K)
         rec.expect(d.K, K_r3(A_inv, d.g_inv), f"(r3), n_d={n}")

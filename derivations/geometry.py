@@ -11,6 +11,7 @@ from functools import cache
 
 import sympy as sp
 
+from natmetric.algebra import det_plain
 from natmetric.geometry import generic_map
 from natmetric.verification import Record, Topic
 
@@ -51,7 +52,7 @@ def check_k7(rec: Record) -> None:
         m = _map(n)
         rec.expect(m.to_cartesian(m.inverse_metric), sp.eye(n), f"(k7), n_d={n}")
         rec.expect(m.inverse_metric * m.metric, sp.eye(n), f"g^ij g_jk = delta, n_d={n}")
-        rec.expect(m.metric_det, m.metric.det(method="berkowitz"),
+        rec.expect(m.metric_det, det_plain(m.metric),
                    f"det g = (det dr/dxi)^2, n_d={n}")
 
 

@@ -12,6 +12,7 @@ from functools import cache
 import sympy as sp
 
 from natmetric import symbols as sy
+from natmetric.algebra import det_plain
 from natmetric.constitutive import (
     K_r3,
     elastic_stress_cartesian,
@@ -21,7 +22,7 @@ from natmetric.constitutive import (
 from natmetric.momentum import free_surface_residual, momentum_residual, project_on_basis
 from natmetric.natural_metric import ldlt
 from natmetric.reduction import reduce_relaxation
-from natmetric.scenes.slope import slope_ansatz
+from natmetric.scenes.slope import derive_system, slope_ansatz
 from natmetric.verification import Record, Topic
 
 topic = Topic("slope_reduction", "slope flow of uniform thickness, section III and Appendix A")
@@ -65,7 +66,7 @@ def check_g1_ldlt(rec: Record) -> None:
     as_g1 = gen.matrix.subs({a1: al, l21: be * exp(al)})
     rec.show("L D L^T (n_d=2)", gen.matrix)
     rec.expect(as_g1, nat.matrix, "(g1) from L D L^T")
-    rec.expect(nat.matrix.det(), 1, "det g_nat = 1 (r2)")
+    rec.expect(det_plain(nat.matrix), 1, "det g_nat = 1 (r2)")
 
 
 @topic.check("(g1.inv)", "inverse natural metric g_nat^ij")
@@ -160,36 +161,29 @@ def check_g3(rec: Record) -> None:
     rec.expect(tau_rate.subs(sy.K, 2 / (2 + eps)), -be + 2 / (2 + eps) * Xp, "(g3)")
 
 
-def _nu() -> sp.Symbol:
-    return sy.nu
-
-
 @cache
 def _system():
-    """d_t of (alpha, sigma~, U) from the derived rates, with nu = 1/tau."""
-    _, rates, _ = _rates()
-    _, _, eps = _derived()
-    K = 2 / (2 + eps)
-    dal = rates[al].subs({sy.K: K, sy.tau: 1 / sy.nu})
-    dbe = rates[be].subs({sy.K: K, sy.tau: 1 / sy.nu})
-    s = _printed_sigma()
-    ds = s.diff(t).subs({al.diff(t): dal, be.diff(t): dbe})
-    return dal, ds, eps
+    """(eqs:1D) as the slope scene derives it (natmetric.scenes.slope.derive_system)."""
+    return derive_system(A)
 
 
-@topic.check("(*a)", "d_t alpha = nu(Eps) (1 - 2 e^alpha/(2+Eps))")
+@topic.check("(*a)", "d_t alpha = nu(Eps) (1 - 2 e^alpha/(2+Eps)), from the scene's derived system")
 def check_star_a(rec: Record) -> None:
-    dal, _, eps = _system()
-    rec.show("d_t alpha", dal)
-    rec.expect(dal, sy.nu * (1 - 2 * exp(al) / (2 + eps)), "(*a)")
+    sys_ = _system()
+    alpha, _, _ = sys_.fields
+    rec.show("d_t alpha", sys_.rates[alpha])
+    rec.expect(sys_.rates[alpha], sy.nu * (1 - 2 * exp(alpha) / (2 + sys_.eps)), "(*a)")
+    sig = sys_.fields[1]
+    printed_eps = exp(alpha) * sig**2 + 2 * (sp.cosh(alpha) - 1)
+    rec.expect(sys_.eps, printed_eps, "Eps of the system in (alpha, sigma~) is (Eps)")
 
 
-@topic.check("(*s)", "d_t sigma~ = e^-alpha d_zeta U - nu(Eps) sigma~")
+@topic.check("(*s)", "d_t sigma~ = e^-alpha d_zeta U - nu(Eps) sigma~, from the scene's derived system")
 def check_star_s(rec: Record) -> None:
-    _, ds, _ = _system()
-    U = A.U
-    rec.show("d_t sigma~", sp.simplify(ds))
-    rec.expect(ds, exp(-al) * U.diff(zeta) - sy.nu * _printed_sigma(), "(*s)")
+    sys_ = _system()
+    alpha, sig, U = sys_.fields
+    rec.show("d_t sigma~", sys_.rates[sig])
+    rec.expect(sys_.rates[sig], exp(-alpha) * U.diff(zeta) - sy.nu * sig, "(*s)")
 
 
 @cache
@@ -244,7 +238,11 @@ def check_m1(rec: Record) -> None:
     dU = sp.solve(eq, A.U.diff(t))[0]
     rec.show("d_t U", dU)
     printed = sy.S / sy.rho * _printed_sigma().diff(zeta) + sy.G * sp.sin(sy.theta)
-    rec.expect(dU, printed, "(*u) with G_x = G sin(theta)")
+    rec.expect(dU, printed, "(m1) with G_x = G sin(theta)")
+    sys_ = _system()
+    _, sig, U = sys_.fields
+    rec.expect(sys_.rates[U], sy.S / sy.rho * sig.diff(zeta) + sy.G_x,
+               "(*u) in the scene's derived system")
 
 
 if __name__ == "__main__":

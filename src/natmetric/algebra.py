@@ -166,3 +166,30 @@ def compare(
     v = numeric_zero([a[k] for k in open_idx], [b[k] for k in open_idx], **numeric_options)
     closed = len(a) - len(open_idx)
     return Verdict(v.equal, f"{closed} entries exact, {len(open_idx)} {v.method}", v.worst)
+
+
+def det_plain(m: sp.MatrixBase) -> sp.Expr:
+    """Determinant by Laplace expansion along the first row, with no simplification.
+
+    sympy's ``det`` converts to a polynomial domain first, which stalls on
+    large entries (a generic 3-D inverse metric); n_d <= 3 here, and the
+    reduction's systems have at most 5 rows (120 terms), so expansion is cheap.
+    """
+    n = m.shape[0]
+    if n == 0:
+        return sp.S.One
+    if n == 1:
+        return m[0, 0]
+    if n == 2:
+        return m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
+    terms = []
+    for j in range(n):
+        if m[0, j] != 0:
+            terms.append((-1) ** j * m[0, j] * det_plain(m.minor_submatrix(0, j)))
+    return sp.Add(*terms)
+
+
+def adjugate_plain(m: sp.MatrixBase) -> sp.Matrix:
+    """Adjugate (transposed cofactor matrix) built from :func:`det_plain`."""
+    n = m.shape[0]
+    return sp.Matrix(n, n, lambda i, j: (-1) ** (i + j) * det_plain(m.minor_submatrix(j, i)))

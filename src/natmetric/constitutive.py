@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from natmetric import symbols as sy
-from natmetric.algebra import exact_zero
+from natmetric.algebra import det_plain, exact_zero
 from natmetric.geometry import T, check_dimension
 
 
@@ -89,7 +89,7 @@ def derive_K(n_d: int) -> KDerivation:
         for j in range(i, n_d):
             A[i, j] = A[j, i] = sp.Function(f"A{i + 1}{j + 1}")(t)
             B[i, j] = B[j, i] = sp.Symbol(f"B{i + 1}{j + 1}", real=True)
-    ddet = A.det(method="berkowitz").diff(t)
+    ddet = det_plain(A).diff(t)
     rates = {A[i, j].diff(t): -sy.nu * A[i, j] + sy.nu_star * B[i, j]
              for i in range(n_d) for j in range(i, n_d)}
     ddet = sp.expand(ddet.subs(rates))

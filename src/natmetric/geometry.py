@@ -21,7 +21,7 @@ from functools import cached_property
 
 import sympy as sp
 
-from natmetric.algebra import jet_symbols, random_point
+from natmetric.algebra import adjugate_plain, det_plain, jet_symbols, random_point
 from natmetric.errors import LabelCountError, SingularMapError
 
 #: Label names by n_d, as in the paper: (xi, eta, zeta); in 2-D eta is omitted.
@@ -88,7 +88,7 @@ class LagrangianMap:
         self.t = t
         #: Jacobian: column i is the local basis vector d_i r.
         self.F = self.r.jacobian(self.labels)
-        self.jacobian_det = self.F.det(method="berkowitz")
+        self.jacobian_det = det_plain(self.F)
         _require_nonsingular(self.jacobian_det, self.labels)
 
     # --- bases and metric ---------------------------------------------------
@@ -100,7 +100,7 @@ class LagrangianMap:
     @cached_property
     def F_inv(self) -> sp.Matrix:
         """Inverse Jacobian (adjugate / det); row k is grad xi^k."""
-        return self.F.adjugate() / self.jacobian_det
+        return adjugate_plain(self.F) / self.jacobian_det
 
     @cached_property
     def dual_basis(self) -> list[sp.Matrix]:

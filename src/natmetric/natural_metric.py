@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from natmetric.algebra import exact_zero, jet_symbols, random_point
+from natmetric.algebra import adjugate_plain, det_plain, exact_zero, jet_symbols, random_point
 from natmetric.errors import DeterminantError, MetricShapeError, NotSymmetricError
 from natmetric.geometry import check_dimension
 
@@ -69,9 +69,9 @@ class NaturalMetric:
                 f"a metric must be symmetric: entry [{i},{j}] = {m[i, j]} differs from "
                 f"[{j},{i}] = {m[j, i]}"
             )
-        det = m.det(method="berkowitz")
+        det = det_plain(m)
         _require_unit_det(det)
-        inverse = m.adjugate() if exact_zero(det - 1) else m.adjugate() / det
+        inverse = adjugate_plain(m) if exact_zero(det - 1) else adjugate_plain(m) / det
         return cls(m, inverse, tuple(params), name)
 
 
@@ -114,7 +114,7 @@ def ldlt(n_d: int, prefix_d: str = "a", prefix_l: str = "l") -> NaturalMetric:
             shears.append(s)
     D = sp.diag(*diag)
     D_inv = sp.diag(*[1 / d for d in diag])
-    L_inv = L.adjugate()  # det L = 1
+    L_inv = adjugate_plain(L)  # det L = 1
     matrix = (L * D * L.T).applyfunc(sp.expand)
     inverse = (L_inv.T * D_inv * L_inv).applyfunc(sp.expand)
     return NaturalMetric(matrix, inverse, (*a, *shears), f"LDL^T (n_d={n_d})")

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from natmetric import symbols as sy
-from natmetric.algebra import jet_symbols, random_point
+from natmetric.algebra import adjugate_plain, det_plain, jet_symbols, random_point
 from natmetric.constitutive import relaxation_rate
 from natmetric.errors import LabelCountError
 from natmetric.natural_metric import NaturalMetric, ldlt_factors
@@ -82,7 +82,7 @@ def reduce_relaxation(
             break
     else:  # pragma: no cover - every parametrization built here is regular
         raise ArithmeticError("no component can be dropped to leave a solvable system")
-    adj, det = A.adjugate(), A.det(method="berkowitz")
+    adj, det = adjugate_plain(A), det_plain(A)
     sol0 = adj * sp.Matrix([t0[comps[k]] for k in keep]) / det
     sol1 = adj * sp.Matrix([t1[comps[k]] for k in keep]) / det
     rates = {p: sol0[m] + K * sol1[m] for m, p in enumerate(params)}
@@ -95,7 +95,7 @@ def reduce_relaxation(
 def _numerically_invertible(A: sp.Matrix) -> bool:
     if A.shape[0] == 0:
         return True
-    det = A.det(method="berkowitz")
+    det = det_plain(A)
     jets = jet_symbols([det])
     dj = det.xreplace(jets)
     syms = sorted(dj.free_symbols, key=sp.default_sort_key)
