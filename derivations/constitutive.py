@@ -30,6 +30,13 @@ def check_r3(rec: Record) -> None:
         if n == 2:
             rec.show("K (n_d=2, A = g_nat^ij, B = g^ij)", d.K)
         rec.expect(d.K, K_r3(A_inv, d.g_inv), f"(r3), n_d={n}")
+    d = derive_K(3)
+    for wrong, name in ((sp.Integer(1), "K = 1"),
+                        (3 / contract(d.g_inv.adjugate() / d.g_inv.det(), d.gnat_inv),
+                         "K = n_d/(g_ij g_nat^ij), the other contraction")):
+        ddet = d.ddet.subs(sy.nu_star, sy.nu * wrong)
+        rec.expect_differs(ddet, 0, f"{name} lets det g_nat drift in 3-D (d/dt det != 0)",
+                           method="numeric")
     rec.note("the derivation never uses det g_nat = 1: K keeps det g_nat at whatever value it has,"
              " so (r3) also keeps the label-independent det(g_nat g^-1) when det g is fixed (k6a)")
 
