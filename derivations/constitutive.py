@@ -9,6 +9,7 @@ from natmetric.algebra import adjugate_plain, det_plain
 from natmetric.constitutive import (
     Bingham,
     K_r3,
+    contract,
     derive_K,
     elastic_stress_cartesian,
     relaxation_rate,
@@ -32,7 +33,7 @@ def check_r3(rec: Record) -> None:
         rec.expect(d.K, K_r3(A_inv, d.g_inv), f"(r3), n_d={n}")
     d = derive_K(3)
     for wrong, name in ((sp.Integer(1), "K = 1"),
-                        (3 / contract(d.g_inv.adjugate() / d.g_inv.det(), d.gnat_inv),
+                        (3 / contract(adjugate_plain(d.g_inv) / det_plain(d.g_inv), d.gnat_inv),
                          "K = n_d/(g_ij g_nat^ij), the other contraction")):
         ddet = d.ddet.subs(sy.nu_star, sy.nu * wrong)
         rec.expect_differs(ddet, 0, f"{name} lets det g_nat drift in 3-D (d/dt det != 0)",
