@@ -18,7 +18,7 @@ from functools import cache
 import sympy as sp
 
 from natmetric import symbols as sy
-from natmetric.algebra import det_plain
+from natmetric.algebra import adjugate_plain, det_plain
 from natmetric.constitutive import contract, elastic_energy, strain_energy, stress
 from natmetric.geometry import generic_map
 from natmetric.verification import Record, Topic
@@ -54,12 +54,14 @@ def euler_lagrange(density: sp.Expr, m) -> sp.Matrix:
     return sp.Matrix(out)
 
 
-@topic.check("delta det g", "delta(det g) = det g g^ij delta g_ij; d_j sqrt(det g) = sqrt(det g) grad xi^k . d_j d_k r")
+@topic.check(
+    "delta det g",
+    "delta(det g) = det g g^ij delta g_ij; d_j sqrt(det g) = sqrt(det g) grad xi^k . d_j d_k r",
+)
 def check_identities(rec: Record) -> None:
     for n in DIMS:
         g = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"g{min(i, j) + 1}{max(i, j) + 1}"))
-        gi_adj = sp.Matrix(n, n, lambda i, j: (-1) ** (i + j) * det_plain(g.minor_submatrix(j, i)))
-        d = det_plain(g)
+        gi_adj = adjugate_plain(g)
         # delta det g as a directional derivative along a generic symmetric delta g
         e = sp.Symbol("e")
         dg = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"h{min(i, j) + 1}{max(i, j) + 1}"))
@@ -68,10 +70,13 @@ def check_identities(rec: Record) -> None:
         m = generic_map(n, time=False)
         J = m.jacobian_det
         for j, x in enumerate(m.labels):
-            rhs = J * sp.Add(*[(m.dual_basis[k].T * m.r.diff(x, m.labels[k]))[0]
-                               for k in range(n)])
-            rec.expect(J.diff(x), rhs, f"d_{x} sqrt(det g), n_d={n}",
-                       method="numeric" if n == 3 else "auto")
+            rhs = J * sp.Add(*[(m.dual_basis[k].T * m.r.diff(x, m.labels[k]))[0] for k in range(n)])
+            rec.expect(
+                J.diff(x),
+                rhs,
+                f"d_{x} sqrt(det g), n_d={n}",
+                method="numeric" if n == 3 else "auto",
+            )
             if j == 0 and n == 2:
                 rec.show("d_xi sqrt(det g)", J.diff(x))
 
@@ -79,8 +84,9 @@ def check_identities(rec: Record) -> None:
 def piola_divergence(m, P: sp.Matrix) -> sp.Matrix:
     """sum_j d_j (sqrt(det g) P^ij d_i r): the fourth line of Appendix B."""
     T = m.jacobian_det * m.F * P  # column j is sqrt(det g) P^ij d_i r
-    return sp.Matrix([sp.Add(*[T[a, j].diff(x) for j, x in enumerate(m.labels)])
-                      for a in range(m.n_d)])
+    return sp.Matrix(
+        [sp.Add(*[T[a, j].diff(x) for j, x in enumerate(m.labels)]) for a in range(m.n_d)]
+    )
 
 
 @topic.check("Piola", "sum_j d_j(sqrt(det g) P^ij d_i r) = sqrt(det g) (grad xi^k) . d_k P")
@@ -91,27 +97,36 @@ def check_piola(rec: Record) -> None:
         for i in range(n):
             for j in range(i, n):
                 P[i, j] = P[j, i] = sp.Function(f"P{i + 1}{j + 1}")(*m.labels)
-        rec.expect(piola_divergence(m, P), m.jacobian_det * m.divergence_cartesian(P),
-                   f"n_d={n}", method="numeric")
+        rec.expect(
+            piola_divergence(m, P),
+            m.jacobian_det * m.divergence_cartesian(P),
+            f"n_d={n}",
+            method="numeric",
+        )
 
 
 @topic.check("(App.B)", "Euler-Lagrange of the constrained energy is sqrt(det g) div P_B")
 def check_variation(rec: Record) -> None:
     for n in DIMS:
-        m, A, pp, J, eps, density, P_B = _setup(n)
+        m, A, pp, J, _eps, density, P_B = _setup(n)
         el = euler_lagrange(density, m)
         if n == 2:  # the full Appendix A route: (grad xi^k) . d_k of the Cartesian P_B
             rec.expect(el, J * m.divergence_cartesian(P_B), f"n_d={n}", method="numeric")
             wrong = -sy.S * A + pp * (2 * J - 1) * m.inverse_metric
-            rec.expect_differs(el, J * m.divergence_cartesian(wrong),
-                               "P_B without its -S Eps g^ij / 2 term is rejected",
-                               method="numeric")
+            rec.expect_differs(
+                el,
+                J * m.divergence_cartesian(wrong),
+                "P_B without its -S Eps g^ij / 2 term is rejected",
+                method="numeric",
+            )
         else:  # the Piola form (checked above) is much cheaper on a generic 3-D map
             rec.expect(el, piola_divergence(m, P_B), f"n_d={n}", method="numeric")
     rec.note("generic map, generic g_nat^ij(xi) and multiplier p'(xi); jets of order <= 2")
 
 
-@topic.check("(d6) from App.B", "at det g = 1, P_B is (d6) with p' = p~ + E + S (the paper prints - S)")
+@topic.check(
+    "(d6) from App.B", "at det g = 1, P_B is (d6) with p' = p~ + E + S (the paper prints - S)"
+)
 def check_d6(rec: Record) -> None:
     n = 2
     gi = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"G{min(i, j) + 1}{max(i, j) + 1}"))
@@ -125,10 +140,15 @@ def check_d6(rec: Record) -> None:
     rec.expect(sol, [p + E + sy.S], "p' = p~ + E + S")
     rec.expect(diff.subs(q, sol[0]), sp.zeros(n, n), "then P_B = P of (d6) entirely")
     printed = p + E - sy.S
-    rec.expect(diff.subs(q, printed), -2 * sy.S * gi,
-               "with the printed p' = p~ + E - S a term -2 S g^ij is left over")
-    rec.note("erratum: Appendix B's last line should read p' = p~ + E + S; since p' is an "
-             "undetermined multiplier this renames it and leaves the stress (d6) unchanged")
+    rec.expect(
+        diff.subs(q, printed),
+        -2 * sy.S * gi,
+        "with the printed p' = p~ + E - S a term -2 S g^ij is left over",
+    )
+    rec.note(
+        "erratum: Appendix B's last line should read p' = p~ + E + S; since p' is an "
+        "undetermined multiplier this renames it and leaves the stress (d6) unchanged"
+    )
 
 
 if __name__ == "__main__":

@@ -32,14 +32,21 @@ def check_r3(rec: Record) -> None:
             rec.show("K (n_d=2, A = g_nat^ij, B = g^ij)", d.K)
         rec.expect(d.K, K_r3(A_inv, d.g_inv), f"(r3), n_d={n}")
     d = derive_K(3)
-    for wrong, name in ((sp.Integer(1), "K = 1"),
-                        (3 / contract(adjugate_plain(d.g_inv) / det_plain(d.g_inv), d.gnat_inv),
-                         "K = n_d/(g_ij g_nat^ij), the other contraction")):
+    for wrong, name in (
+        (sp.Integer(1), "K = 1"),
+        (
+            3 / contract(adjugate_plain(d.g_inv) / det_plain(d.g_inv), d.gnat_inv),
+            "K = n_d/(g_ij g_nat^ij), the other contraction",
+        ),
+    ):
         ddet = d.ddet.subs(sy.nu_star, sy.nu * wrong)
-        rec.expect_differs(ddet, 0, f"{name} lets det g_nat drift in 3-D (d/dt det != 0)",
-                           method="numeric")
-    rec.note("the derivation never uses det g_nat = 1: K keeps det g_nat at whatever value it has,"
-             " so (r3) also keeps the label-independent det(g_nat g^-1) when det g is fixed (k6a)")
+        rec.expect_differs(
+            ddet, 0, f"{name} lets det g_nat drift in 3-D (d/dt det != 0)", method="numeric"
+        )
+    rec.note(
+        "the derivation never uses det g_nat = 1: K keeps det g_nat at whatever value it has,"
+        " so (r3) also keeps the label-independent det(g_nat g^-1) when det g is fixed (k6a)"
+    )
 
 
 @topic.check("(d7)", "(r1) is (1 + tau d_t) g_nat^ij = K g^ij with tau = 1/nu, K = nu_*/nu")
@@ -70,26 +77,40 @@ def check_e4(rec: Record) -> None:
 def check_e6(rec: Record) -> None:
     for n in (2, 3):
         m = generic_map(n)
-        rec.expect(elastic_stress_cartesian(m.F, m.inverse_metric), sp.zeros(n, n),
-                   f"sigma(g_nat = g) = 0, n_d={n}", method="numeric" if n == 3 else "auto")
-        rec.expect(strain_energy(m.metric, m.inverse_metric), 0, f"Eps(g_nat = g) = 0, n_d={n}",
-                   method="numeric" if n == 3 else "auto")
+        rec.expect(
+            elastic_stress_cartesian(m.F, m.inverse_metric),
+            sp.zeros(n, n),
+            f"sigma(g_nat = g) = 0, n_d={n}",
+            method="numeric" if n == 3 else "auto",
+        )
+        rec.expect(
+            strain_energy(m.metric, m.inverse_metric),
+            0,
+            f"Eps(g_nat = g) = 0, n_d={n}",
+            method="numeric" if n == 3 else "auto",
+        )
     m = generic_map(2)
-    gn = sp.Matrix(2, 2, lambda i, j: sp.Function(f"N{min(i, j) + 1}{max(i, j) + 1}")(
-        *m.labels, m.t))
+    gn = sp.Matrix(
+        2, 2, lambda i, j: sp.Function(f"N{min(i, j) + 1}{max(i, j) + 1}")(*m.labels, m.t)
+    )
     p = sp.Function("p")(*m.labels, m.t)
     P = m.to_cartesian(stress(m.inverse_metric, gn, p))
     rec.expect(P, p * sp.eye(2) - elastic_stress_cartesian(m.F, gn), "(e6+), n_d=2")
 
 
-@topic.check("(*3)", "Bingham: nu(Eps) sqrt(Eps) = (S sqrt(Eps) - sigma_Y)/eta_p above yield, 0 below")
+@topic.check(
+    "(*3)", "Bingham: nu(Eps) sqrt(Eps) = (S sqrt(Eps) - sigma_Y)/eta_p above yield, 0 below"
+)
 def check_star3(rec: Record) -> None:
     s = sp.Symbol("s", positive=True)  # s = sqrt(Eps) ~ sigma/S
     nu = Bingham()(s**2)
     rec.show("nu(Eps)", nu)
     above = nu.subs(sy.sigma_Y, s * sy.S / 2)  # a point with S s > sigma_Y
-    rec.expect(sp.simplify(above * s), (sy.S * s - s * sy.S / 2) / sy.eta_p,
-               "above yield (sigma_Y = S sqrt(Eps)/2)")
+    rec.expect(
+        sp.simplify(above * s),
+        (sy.S * s - s * sy.S / 2) / sy.eta_p,
+        "above yield (sigma_Y = S sqrt(Eps)/2)",
+    )
     below = nu.subs(sy.sigma_Y, 2 * s * sy.S)
     rec.expect(sp.simplify(below), 0, "below yield (sigma_Y = 2 S sqrt(Eps))")
     rate = sp.Piecewise((0, sy.S * s < sy.sigma_Y), ((sy.S * s - sy.sigma_Y) / sy.eta_p, True))

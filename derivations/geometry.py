@@ -40,7 +40,7 @@ def _generic_field(n: int, name: str, rank: int, m) -> sp.Matrix:
 def check_dual(rec: Record) -> None:
     for n in DIMS:
         m = _map(n)
-        gram = sp.Matrix(n, n, lambda i, j: (m.basis[i].T * m.dual_basis[j])[0])
+        gram = sp.Matrix(n, n, lambda i, j, m=m: (m.basis[i].T * m.dual_basis[j])[0])
         rec.expect(gram, sp.eye(n), f"(dual), n_d={n}")
         comp = sum((m.dual_basis[i] * m.basis[i].T for i in range(n)), sp.zeros(n, n))
         rec.expect(comp, sp.eye(n), f"(complete), n_d={n}")
@@ -52,8 +52,7 @@ def check_k7(rec: Record) -> None:
         m = _map(n)
         rec.expect(m.to_cartesian(m.inverse_metric), sp.eye(n), f"(k7), n_d={n}")
         rec.expect(m.inverse_metric * m.metric, sp.eye(n), f"g^ij g_jk = delta, n_d={n}")
-        rec.expect(m.metric_det, det_plain(m.metric),
-                   f"det g = (det dr/dxi)^2, n_d={n}")
+        rec.expect(m.metric_det, det_plain(m.metric), f"det g = (det dr/dxi)^2, n_d={n}")
 
 
 @topic.check("Christoffel", "Gamma^k_ij from grad xi^k . d_i d_j r equals the Levi-Civita form")
@@ -79,16 +78,19 @@ def check_divergence(rec: Record) -> None:
     for n in DIMS:
         m = _map(n)
         P = _generic_field(n, "P", 2, m)
-        rec.expect(m.F * m.divergence(P), m.divergence_cartesian(P), f"n_d={n}",
-                   method="numeric")
+        rec.expect(m.F * m.divergence(P), m.divergence_cartesian(P), f"n_d={n}", method="numeric")
 
 
 @topic.check("(acceleration)", "d_t v^i + v^j nabla_j v^i are the components of d_t^2 r")
 def check_acceleration(rec: Record) -> None:
     for n in DIMS:
         m = _map(n)
-        rec.expect(m.vector_from_contravariant(m.acceleration), m.r.diff(m.t, 2), f"n_d={n}",
-                   method="numeric" if n == 3 else "auto")
+        rec.expect(
+            m.vector_from_contravariant(m.acceleration),
+            m.r.diff(m.t, 2),
+            f"n_d={n}",
+            method="numeric" if n == 3 else "auto",
+        )
 
 
 if __name__ == "__main__":

@@ -95,26 +95,33 @@ def check_star_x(rec: Record) -> None:
         m = _maps()[n]
         k0, a1, k1, k1_sol = _series_solution(m)
         rec.expect(k0, [1], f"K = 1 at O(1), n_d={n}")
-        rec.expect(k1_sol, -m.metric_det.diff(m.t) / (n * m.metric_det),
-                   f"O(tau) of K is -d_t(det g)/(n_d det g), zero by (k6a), n_d={n}",
-                   method="numeric")
-        rec.expect(a1.subs(k1, 0), -m.inverse_metric.diff(m.t),
-                   f"O(tau) of g_nat^ij is -d_t g^ij, n_d={n}",
-                   method="numeric" if n == 3 else "auto")
+        rec.expect(
+            k1_sol,
+            -m.metric_det.diff(m.t) / (n * m.metric_det),
+            f"O(tau) of K is -d_t(det g)/(n_d det g), zero by (k6a), n_d={n}",
+            method="numeric",
+        )
+        rec.expect(
+            a1.subs(k1, 0),
+            -m.inverse_metric.diff(m.t),
+            f"O(tau) of g_nat^ij is -d_t g^ij, n_d={n}",
+            method="numeric" if n == 3 else "auto",
+        )
         mi = incompressible_map(n)
         rec.expect(mi.metric_det, 1, f"explicit incompressible map has det g = 1, n_d={n}")
         _, _, _, k1_i = _series_solution(mi)
         rec.expect(k1_i, 0, f"O(tau) of K vanishes on it, n_d={n}")
 
 
-@topic.check("(eqs:dt.g)", "d_t g^ij = -g^ik g^jl d_t g_kl and d_t g_ij = nabla_i v_j + nabla_j v_i")
+@topic.check(
+    "(eqs:dt.g)", "d_t g^ij = -g^ik g^jl d_t g_kl and d_t g_ij = nabla_i v_j + nabla_j v_i"
+)
 def check_dt_g(rec: Record) -> None:
     for n in DIMS:
         m = _maps()[n]
         gi = m.inverse_metric
         how = "numeric" if n == 3 else "auto"
-        rec.expect(gi.diff(m.t), -gi * m.metric.diff(m.t) * gi, f"d_t g^ij, n_d={n}",
-                   method=how)
+        rec.expect(gi.diff(m.t), -gi * m.metric.diff(m.t) * gi, f"d_t g^ij, n_d={n}", method=how)
         grad_v = m.covariant_derivative_covector(m.covariant(m.velocity))
         rec.expect(m.metric.diff(m.t), grad_v + grad_v.T, f"d_t g_ij, n_d={n}", method=how)
 
@@ -125,14 +132,22 @@ def check_ns(rec: Record) -> None:
         m = _maps()[n]
         gnat = m.inverse_metric - tau * m.inverse_metric.diff(m.t)
         sigma = elastic_stress_cartesian(m.F, gnat)
-        grad_v = sum((m.dual_basis[k] * m.velocity.diff(m.labels[k]).T for k in range(n)),
-                     sp.zeros(n, n))  # (nabla (x) v)_ab = d v_b / d r_a
+        grad_v = sum(
+            (m.dual_basis[k] * m.velocity.diff(m.labels[k]).T for k in range(n)), sp.zeros(n, n)
+        )  # (nabla (x) v)_ab = d v_b / d r_a
         cov = m.covariant_derivative_covector(m.covariant(m.velocity))
-        rec.expect(sigma, sy.S * tau * m.to_cartesian(cov + cov.T, "covariant"),
-                   f"sigma = S tau (nabla_k v_l + nabla_l v_k) grad xi^k (x) grad xi^l, n_d={n}",
-                   method="numeric")
-        rec.expect(sigma, 2 * (sy.S * tau) * (grad_v + grad_v.T) / 2,
-                   f"(NS) with eta_* = S tau, n_d={n}", method="numeric")
+        rec.expect(
+            sigma,
+            sy.S * tau * m.to_cartesian(cov + cov.T, "covariant"),
+            f"sigma = S tau (nabla_k v_l + nabla_l v_k) grad xi^k (x) grad xi^l, n_d={n}",
+            method="numeric",
+        )
+        rec.expect(
+            sigma,
+            2 * (sy.S * tau) * (grad_v + grad_v.T) / 2,
+            f"(NS) with eta_* = S tau, n_d={n}",
+            method="numeric",
+        )
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ from natmetric.constitutive import (
     strain_energy,
     stress,
 )
-from natmetric.geometry import T, LagrangianMap, label_symbols
+from natmetric.geometry import LagrangianMap, T, label_symbols
 from natmetric.verification import Record, Topic
 
 topic = Topic("relabeling", "relabeling invariance and label-independent constraints")
@@ -45,11 +45,18 @@ def _state(n: int):
         p = xi * ze
     else:
         xi, eta, ze = x
-        r = [xi + T * sp.sin(ze) + R(1, 5) * eta**2, eta + R(3, 10) * xi * ze,
-             ze + R(1, 5) * T * xi * eta]
-        A = sp.Matrix([[2 + sp.sin(xi), R(1, 5) * ze, R(1, 10) * eta],
-                       [R(1, 5) * ze, 1 + xi**2, R(1, 10)],
-                       [R(1, 10) * eta, R(1, 10), 3 + sp.cos(eta * ze)]])
+        r = [
+            xi + T * sp.sin(ze) + R(1, 5) * eta**2,
+            eta + R(3, 10) * xi * ze,
+            ze + R(1, 5) * T * xi * eta,
+        ]
+        A = sp.Matrix(
+            [
+                [2 + sp.sin(xi), R(1, 5) * ze, R(1, 10) * eta],
+                [R(1, 5) * ze, 1 + xi**2, R(1, 10)],
+                [R(1, 10) * eta, R(1, 10), 3 + sp.cos(eta * ze)],
+            ]
+        )
         p = xi * ze + eta
     return x, r, A, p
 
@@ -58,12 +65,19 @@ def _relabelings(n: int, xb: tuple[sp.Symbol, ...]) -> dict[str, list[sp.Expr]]:
     """xi = phi(xibar): one volume-preserving, one not."""
     if n == 2:
         a, b = xb
-        return {"volume-preserving": [a + R(1, 2) * b**2, b],
-                "general": [a + R(2, 5) * sp.sin(b) + R(1, 5) * a**2, b + R(3, 10) * a**2]}
+        return {
+            "volume-preserving": [a + R(1, 2) * b**2, b],
+            "general": [a + R(2, 5) * sp.sin(b) + R(1, 5) * a**2, b + R(3, 10) * a**2],
+        }
     a, b, c = xb
-    return {"volume-preserving": [a + R(1, 2) * b * c, b + R(1, 3) * c**2, c],
-            "general": [a + R(1, 5) * a**2 + R(1, 5) * sp.sin(c), b * (1 + R(1, 4) * a),
-                        c + R(3, 10) * b**2]}
+    return {
+        "volume-preserving": [a + R(1, 2) * b * c, b + R(1, 3) * c**2, c],
+        "general": [
+            a + R(1, 5) * a**2 + R(1, 5) * sp.sin(c),
+            b * (1 + R(1, 4) * a),
+            c + R(3, 10) * b**2,
+        ],
+    }
 
 
 @cache
@@ -150,24 +164,37 @@ def check_dets(rec: Record) -> None:
         for kind in KINDS:
             old, new, J, _ = _pair(n, kind)
             dJ2 = det_plain(J) ** 2
-            rec.expect(new["det g"](), dJ2 * old["det g"](), f"det g, n_d={n}, {kind}",
-                       method="numeric")
-            rec.expect(new["det g_nat"](), dJ2 * old["det g_nat"](), f"det g_nat, n_d={n}, {kind}",
-                       method="numeric")
-            rec.expect(new["det(g_nat g^-1)"](), old["det(g_nat g^-1)"](),
-                       f"det(g_nat g^-1), n_d={n}, {kind}", method="numeric")
+            rec.expect(
+                new["det g"](), dJ2 * old["det g"](), f"det g, n_d={n}, {kind}", method="numeric"
+            )
+            rec.expect(
+                new["det g_nat"](),
+                dJ2 * old["det g_nat"](),
+                f"det g_nat, n_d={n}, {kind}",
+                method="numeric",
+            )
+            rec.expect(
+                new["det(g_nat g^-1)"](),
+                old["det(g_nat g^-1)"](),
+                f"det(g_nat g^-1), n_d={n}, {kind}",
+                method="numeric",
+            )
             if kind == "general":
-                rec.expect_differs(new["det g"](), old["det g"](),
-                                   f"det g itself depends on the labels, n_d={n}",
-                                   method="numeric")
+                rec.expect_differs(
+                    new["det g"](),
+                    old["det g"](),
+                    f"det g itself depends on the labels, n_d={n}",
+                    method="numeric",
+                )
 
 
 @topic.check("broken law", "delta^ij in place of g^ij in (d6) breaks relabeling invariance")
 def check_broken(rec: Record) -> None:
     for n in (2, 3):
         old, new, _, _ = _pair(n, "general")
-        rec.expect_differs(new["P bad"](), old["P bad"](), f"Cartesian P with delta^ij, n_d={n}",
-                           method="numeric")
+        rec.expect_differs(
+            new["P bad"](), old["P bad"](), f"Cartesian P with delta^ij, n_d={n}", method="numeric"
+        )
 
 
 if __name__ == "__main__":

@@ -58,7 +58,9 @@ def check_u3(rec: Record) -> None:
     rec.expect(g.basis[1], sp.Matrix([Xp, 1]), "(u1.basis) d_zeta r")
 
 
-@topic.check("(g1)", "(g1) is the L D L^T form with D = diag(e^-alpha, e^alpha), l21 = beta e^alpha")
+@topic.check(
+    "(g1)", "(g1) is the L D L^T form with D = diag(e^-alpha, e^alpha), l21 = beta e^alpha"
+)
 def check_g1_ldlt(rec: Record) -> None:
     _, nat, _ = _derived()
     gen = ldlt(2)
@@ -82,10 +84,12 @@ def check_gN_cartesian(rec: Record) -> None:
     g, nat, _ = _derived()
     derived = g.to_cartesian(nat.inverse)
     rec.show("[g_nat^ij d_i r (x) d_j r]_C", derived)
-    printed = sp.Matrix([
-        [(1 + be**2) * exp(al) - 2 * be * Xp + exp(-al) * Xp**2, exp(-al) * Xp - be],
-        [exp(-al) * Xp - be, exp(-al)],
-    ])
+    printed = sp.Matrix(
+        [
+            [(1 + be**2) * exp(al) - 2 * be * Xp + exp(-al) * Xp**2, exp(-al) * Xp - be],
+            [exp(-al) * Xp - be, exp(-al)],
+        ]
+    )
     rec.expect(derived, printed, "(gN.Cartesian)")
 
 
@@ -130,7 +134,7 @@ def check_K(rec: Record) -> None:
 
 @cache
 def _rates():
-    g, nat, eps = _derived()
+    g, nat, _eps = _derived()
     a, b = sp.symbols("alpha beta", real=True)
     nat_s = nat.subs({al: a, be: b})
     red = reduce_relaxation(nat_s, g.inverse_metric, nu=1 / sy.tau, K=sy.K)
@@ -146,10 +150,16 @@ def check_g2(rec: Record) -> None:
     tau_rate = sp.simplify(sy.tau * rates[al])
     rec.show("tau d_t alpha", tau_rate)
     rec.expect(tau_rate.subs(sy.K, 2 / (2 + eps)), 1 - 2 / (2 + eps) * exp(al), "(g2)")
-    rec.expect(red.K_consistent.subs(back), 2 / (2 + eps),
-               "the xi-xi component is consistent exactly when K is (r3)")
-    rec.expect_differs(red.residual.subs(back).subs(sy.K, 1), 0,
-                       "the xi-xi residual with K = 1 (wrong K) is not zero")
+    rec.expect(
+        red.K_consistent.subs(back),
+        2 / (2 + eps),
+        "the xi-xi component is consistent exactly when K is (r3)",
+    )
+    rec.expect_differs(
+        red.residual.subs(back).subs(sy.K, 1),
+        0,
+        "the xi-xi residual with K = 1 (wrong K) is not zero",
+    )
 
 
 @topic.check("(g3)", "tau d_t beta from the zeta-xi component of (d7)")
@@ -178,7 +188,9 @@ def check_star_a(rec: Record) -> None:
     rec.expect(sys_.eps, printed_eps, "Eps of the system in (alpha, sigma~) is (Eps)")
 
 
-@topic.check("(*s)", "d_t sigma~ = e^-alpha d_zeta U - nu(Eps) sigma~, from the scene's derived system")
+@topic.check(
+    "(*s)", "d_t sigma~ = e^-alpha d_zeta U - nu(Eps) sigma~, from the scene's derived system"
+)
 def check_star_s(rec: Record) -> None:
     sys_ = _system()
     alpha, sig, U = sys_.fields
@@ -197,7 +209,7 @@ def _momentum():
 
 @topic.check("(EqM.x)", "(d1) projected on d_xi r")
 def check_eqm_x(rec: Record) -> None:
-    g, P, res, proj = _momentum()
+    g, P, _res, proj = _momentum()
     U, s = A.U, _printed_sigma()
     rhs = -A.p.diff(xi) + sy.S * s.diff(zeta) + sy.rho * sy.G * sp.sin(sy.theta)
     rec.show("d_xi r . (rho a + div P - F)", sp.simplify(proj[0]))
@@ -210,8 +222,11 @@ def check_eqm_x(rec: Record) -> None:
 def check_eqm_z(rec: Record) -> None:
     _, _, _, proj = _momentum()
     U, s = A.U, _printed_sigma()
-    rhs = (-A.p.diff(zeta) + sy.S * (Xp * s.diff(zeta) - exp(-al) * al.diff(zeta))
-           + sy.rho * sy.G * (Xp * sp.sin(sy.theta) - sp.cos(sy.theta)))
+    rhs = (
+        -A.p.diff(zeta)
+        + sy.S * (Xp * s.diff(zeta) - exp(-al) * al.diff(zeta))
+        + sy.rho * sy.G * (Xp * sp.sin(sy.theta) - sp.cos(sy.theta))
+    )
     rec.expect(proj[1], sy.rho * Xp * U.diff(t) - rhs, "(EqM.z)")
     dzp = sp.solve(proj[1], A.p.diff(zeta))[0]
     rec.show("d_zeta p~", dzp)
@@ -226,11 +241,14 @@ def check_bc_p(rec: Record) -> None:
     s = _printed_sigma()
     rec.expect(traction[0], -sy.S * s, "x-component: -S sigma~ = 0 is (BC2)")
     rec.expect(traction[1], A.p - sy.S * (exp(-al) - 1), "z-component: p~ - sigma_zz = 0 is (BC.p)")
-    rec.expect_true(xi not in (sy.S * (exp(-al) - 1)).free_symbols,
-                    "(BC.p) fixes p~(H) independently of xi")
+    rec.expect_true(
+        xi not in (sy.S * (exp(-al) - 1)).free_symbols, "(BC.p) fixes p~(H) independently of xi"
+    )
 
 
-@topic.check("(*u)/(m1)", "with p~ independent of xi, (EqM.x) is rho d_t U = S d_zeta sigma~ + rho G_x")
+@topic.check(
+    "(*u)/(m1)", "with p~ independent of xi, (EqM.x) is rho d_t U = S d_zeta sigma~ + rho G_x"
+)
 def check_m1(rec: Record) -> None:
     _, _, _, proj = _momentum()
     pz = sp.Function("p")(zeta, t)
@@ -241,8 +259,9 @@ def check_m1(rec: Record) -> None:
     rec.expect(dU, printed, "(m1) with G_x = G sin(theta)")
     sys_ = _system()
     _, sig, U = sys_.fields
-    rec.expect(sys_.rates[U], sy.S / sy.rho * sig.diff(zeta) + sy.G_x,
-               "(*u) in the scene's derived system")
+    rec.expect(
+        sys_.rates[U], sy.S / sy.rho * sig.diff(zeta) + sy.G_x, "(*u) in the scene's derived system"
+    )
 
 
 if __name__ == "__main__":

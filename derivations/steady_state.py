@@ -30,7 +30,9 @@ def _system():
     return derive_system()
 
 
-@topic.check("(*n)", "ground state at fixed g_nat: sigma~ = 0 and sigma_xx - sigma_zz = 2 S sinh alpha")
+@topic.check(
+    "(*n)", "ground state at fixed g_nat: sigma~ = 0 and sigma_xx - sigma_zz = 2 S sinh alpha"
+)
 def check_star_n(rec: Record) -> None:
     xi, ze = label_symbols(2)
     c, a, b = sp.symbols("c alpha beta", real=True)  # c = X' (uniform shear)
@@ -89,7 +91,7 @@ def _z3():
 
 @topic.check("(z3)", "from (Eps), (z1), (z2): alpha = -1/2 log(1 - sigma~^2)")
 def check_z3(rec: Record) -> None:
-    a, s, y, ys, eq = _z3()
+    a, s, _y, ys, eq = _z3()
     rec.show("e^(-2 alpha)", ys)
     rec.expect(ys, [1 - s**2], "e^(-2 alpha) = 1 - sigma~^2")
     alpha = -log(ys[0]) / 2
@@ -97,17 +99,23 @@ def check_z3(rec: Record) -> None:
     z3 = alpha.subs(s, sy.rho * sy.G_x / sy.S * (sy.H - zeta))
     rec.show("alpha(zeta)", z3)
     rec.expect(z3, -log(1 - (sy.rho * sy.G_x / sy.S * (sy.H - zeta)) ** 2) / 2, "(z3)")
-    rec.expect(sp.series(2 * (exp(alpha) - 1), s, 0, 4).removeO(), s**2,
-               "Eps ~ sigma~^2 for small sigma~ (to O(sigma~^4))")
+    rec.expect(
+        sp.series(2 * (exp(alpha) - 1), s, 0, 4).removeO(),
+        s**2,
+        "Eps ~ sigma~^2 for small sigma~ (to O(sigma~^4))",
+    )
 
 
 @topic.check("(z4)", "max alpha at the wall: -1/2 log(1 - (rho G_x H / S)^2)")
 def check_z4(rec: Record) -> None:
-    a, s, y, ys, _ = _z3()
+    _a, s, _y, ys, _ = _z3()
     alpha = (-log(ys[0]) / 2).subs(s, sy.rho * sy.G_x / sy.S * (sy.H - zeta))
     q = sy.rho * sy.G_x / sy.S
-    rec.expect(sp.diff(alpha, zeta) * (1 - (q * (sy.H - zeta)) ** 2), -q**2 * (sy.H - zeta),
-               "d alpha/d zeta = -q^2 (H - zeta)/(1 - sigma~^2) < 0: the maximum is at the wall")
+    rec.expect(
+        sp.diff(alpha, zeta) * (1 - (q * (sy.H - zeta)) ** 2),
+        -(q**2) * (sy.H - zeta),
+        "d alpha/d zeta = -q^2 (H - zeta)/(1 - sigma~^2) < 0: the maximum is at the wall",
+    )
     rec.expect(alpha.subs(zeta, 0), -log(1 - (sy.rho * sy.G_x * sy.H / sy.S) ** 2) / 2, "(z4)")
     val = float(-log(1 - sp.Rational(6, 10) ** 2) / 2)
     rec.note(f"Fig. E (rho G_x H / S = 0.6): max alpha = {val:.6f}")

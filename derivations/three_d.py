@@ -20,7 +20,7 @@ import sympy as sp
 from natmetric import symbols as sy
 from natmetric.algebra import adjugate_plain, det_plain
 from natmetric.constitutive import K_r3, contract, strain_energy
-from natmetric.geometry import T, LagrangianMap, generic_map, label_symbols
+from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
 from natmetric.natural_metric import ldlt
 from natmetric.reduction import ldlt_consistency, ldlt_rates, reduce_relaxation
 from natmetric.verification import Record, Topic
@@ -32,9 +32,12 @@ topic = Topic("three_d", "K and the reduced relaxation law in 3-D (L D L^T)")
 def check_k_2d(rec: Record) -> None:
     m = generic_map(2)
     nat = ldlt(2)
-    rec.expect(contract(nat.matrix, m.inverse_metric) * m.metric_det,
-               contract(m.metric, nat.inverse),
-               "tr(g_nat g^-1) det g = tr(g g_nat^-1) (det g_nat = 1)", method="numeric")
+    rec.expect(
+        contract(nat.matrix, m.inverse_metric) * m.metric_det,
+        contract(m.metric, nat.inverse),
+        "tr(g_nat g^-1) det g = tr(g g_nat^-1) (det g_nat = 1)",
+        method="numeric",
+    )
     rec.note("with det g = 1 this gives K = 2/(2 + Eps), (g2)-(g3)")
 
 
@@ -47,23 +50,24 @@ def check_k_3d(rec: Record) -> None:
     M = g * nat.inverse
     eps = strain_energy(g, nat.inverse)
     K = K_r3(nat.matrix, gi)
-    rec.expect(K, 6 / ((3 + eps) ** 2 - (M * M).trace()), "Cayley-Hamilton form",
-               method="numeric")
+    rec.expect(K, 6 / ((3 + eps) ** 2 - (M * M).trace()), "Cayley-Hamilton form", method="numeric")
     # K is not a function of Eps alone: two states with the same Eps, different K.
     lam = sp.Symbol("lam", positive=True)
     a = sp.Rational(1, 2)
-    diag1 = [sp.exp(a), sp.exp(a), sp.exp(-2 * a)]     # stretch eigenvalues, product 1
+    diag1 = [sp.exp(a), sp.exp(a), sp.exp(-2 * a)]  # stretch eigenvalues, product 1
     eps1 = sum(diag1) - 3
-    diag2 = [lam, lam ** -1, sp.Integer(1)]
+    diag2 = [lam, lam**-1, sp.Integer(1)]
     lam2 = sp.nsolve(sum(diag2) - 3 - eps1, lam, 2.0)
     diag2 = [float(d.subs(lam, lam2)) for d in diag2]
     K1 = 3 / sum(1 / d for d in diag1)
     K2 = 3 / sum(1 / d for d in diag2)
     rec.note(f"same Eps = {float(eps1):.6f}: K = {float(K1):.6f} vs {float(K2):.6f}")
     rec.expect_true(abs(float(K1) - float(K2)) > 1e-3, "K depends on more than Eps in 3-D")
-    rec.expect_true(abs(float(K1) - 2 / (2 + float(eps1))) > 1e-3
-                    and abs(float(K1) - 3 / (3 + float(eps1))) > 1e-3,
-                    "neither 2/(2+Eps) nor 3/(3+Eps) is K in 3-D")
+    rec.expect_true(
+        abs(float(K1) - 2 / (2 + float(eps1))) > 1e-3
+        and abs(float(K1) - 3 / (3 + float(eps1))) > 1e-3,
+        "neither 2/(2+Eps) nor 3/(3+Eps) is K in 3-D",
+    )
 
 
 @topic.check("(d7) L D L^T", "closed-form rates of (a1, a2, l21, l31, l32) equal the generic solve")
@@ -73,17 +77,27 @@ def check_ldlt_rates(rec: Record) -> None:
     red = reduce_relaxation(nat, gi)
     K = K_r3(nat.matrix, gi)
     closed = ldlt_rates(nat, gi)
-    rec.expect([red.rates[p].subs(sy.K, K) for p in nat.params],
-               [closed[p].subs(sy.K, K) for p in nat.params], "rates, generic g^ij",
-               method="numeric")
-    rec.expect(red.K_consistent, K, "the left-out component is consistent exactly at (r3)",
-               method="numeric")
+    rec.expect(
+        [red.rates[p].subs(sy.K, K) for p in nat.params],
+        [closed[p].subs(sy.K, K) for p in nat.params],
+        "rates, generic g^ij",
+        method="numeric",
+    )
+    rec.expect(
+        red.K_consistent,
+        K,
+        "the left-out component is consistent exactly at (r3)",
+        method="numeric",
+    )
     sol = sp.solve(ldlt_consistency(nat, gi), sy.K)
     rec.expect(sol[0], K, "det D = 1 (sum of log-rates = 0) is (r3) itself", method="numeric")
     g = adjugate_plain(gi) / det_plain(gi)
-    rec.expect_differs(ldlt_consistency(nat, gi).subs(sy.K, 3 / (3 + strain_energy(
-        g, nat.inverse))), 0, "a wrong K, 3/(3 + Eps), violates det g_nat = 1",
-        method="numeric")
+    rec.expect_differs(
+        ldlt_consistency(nat, gi).subs(sy.K, 3 / (3 + strain_energy(g, nat.inverse))),
+        0,
+        "a wrong K, 3/(3 + Eps), violates det g_nat = 1",
+        method="numeric",
+    )
     rec.show("d a_k/dt", "-nu (1 - K D_kk Q_kk),  D = diag(e^-a1, e^-a2, e^(a1+a2))")
     rec.show("dL/dt", "L N,  N_ij = -nu K D_ii Q_ij (i > j),  Q = L^T g^-1 L")
     rec.note("g^ij is a generic symmetric matrix of symbols: the reduction is algebraic in it")
@@ -100,20 +114,25 @@ def check_slope_3d(rec: Record) -> None:
     rates = ldlt_rates(nat, gi)
     K = K_r3(nat.matrix, gi)
     red = reduce_relaxation(nat, gi)
-    rec.expect([red.rates[p].subs(sy.K, K) for p in nat.params],
-               [rates[p].subs(sy.K, K) for p in nat.params], "closed form = generic solve")
+    rec.expect(
+        [red.rates[p].subs(sy.K, K) for p in nat.params],
+        [rates[p].subs(sy.K, K) for p in nat.params],
+        "closed form = generic solve",
+    )
     for p in nat.params:
         rec.show(f"d {p}/dt", sp.simplify(rates[p]))
     rec.show("K", sp.simplify(K))
     # with y inert (l21 = l32 = 0, a2 = 0 ... the eta direction untouched) the 2-D law returns
-    a1, a2, l21, l31, l32 = nat.params
+    _a1, a2, l21, _l31, l32 = nat.params
     inert = {l21: 0, l32: 0}
     rec.expect(sp.simplify(rates[l21].subs(inert)), 0, "l21 stays 0 when it starts at 0")
     rec.expect(sp.simplify(rates[l32].subs(inert)), 0, "l32 stays 0 when it starts at 0")
     da2 = sp.simplify(rates[a2].subs(inert).subs(a2, 0).subs(sy.K, K.subs(inert).subs(a2, 0)))
     rec.show("d a2/dt with y inert (l21 = l32 = a2 = 0)", da2)
-    rec.note("d a2/dt = -nu (1 - K) with K = 3/(3 + Eps) != 1: even with y inert the "
-             "cross-stream natural length relaxes, so the 3-D slope is not the 2-D one")
+    rec.note(
+        "d a2/dt = -nu (1 - K) with K = 3/(3 + Eps) != 1: even with y inert the "
+        "cross-stream natural length relaxes, so the 3-D slope is not the 2-D one"
+    )
 
 
 if __name__ == "__main__":

@@ -157,8 +157,11 @@ def compare(
         return Verdict(False, f"shape mismatch ({len(a)} vs {len(b)} entries)")
     if method == "numeric":
         return numeric_zero(a, b, **numeric_options)
-    open_idx = [k for k in range(len(a))
-                if _too_big(a[k], b[k]) or not exact_zero(sp.sympify(a[k]) - sp.sympify(b[k]))]
+    open_idx = [
+        k
+        for k in range(len(a))
+        if _too_big(a[k], b[k]) or not exact_zero(sp.sympify(a[k]) - sp.sympify(b[k]))
+    ]
     if not open_idx:
         return Verdict(True, "symbolic (exact)")
     if method == "symbolic":

@@ -50,7 +50,8 @@ def cmd_verify(args: argparse.Namespace) -> int:
     unknown = [t for t in chosen if t not in topics]
     if unknown:
         raise NatmetricInputError(
-            f"--topic: unknown topic(s) {', '.join(unknown)}; valid: {', '.join(topics)}")
+            f"--topic: unknown topic(s) {', '.join(unknown)}; valid: {', '.join(topics)}"
+        )
     if args.jobs < 1:
         raise NatmetricInputError(f"--jobs must be >= 1, got {args.jobs}")
     t0 = time.perf_counter()
@@ -73,22 +74,28 @@ def cmd_verify(args: argparse.Namespace) -> int:
     print("\n== summary ==")
     for topic, label, ok, sec in summary:
         print(f"  {'PASS' if ok else 'FAIL'}  {label:<22} {topic:<16} {sec:7.2f} s")
-    print(f"{len(summary) - len(failed)} passed, {len(failed)} failed "
-          f"in {wall:.1f} s wall ({args.jobs} job{'s' if args.jobs > 1 else ''})")
+    print(
+        f"{len(summary) - len(failed)} passed, {len(failed)} failed "
+        f"in {wall:.1f} s wall ({args.jobs} job{'s' if args.jobs > 1 else ''})"
+    )
     return 1 if failed else 0
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="natmetric",
-        description="Lagrangian continuum mechanics on a relaxing natural metric.")
+        prog="natmetric", description="Lagrangian continuum mechanics on a relaxing natural metric."
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="check every derivation of the paper, by equation label")
     v.add_argument("--topic", action="append", help="run only this topic (repeatable)")
     v.add_argument("--latex", action="store_true", help="print derived forms as LaTeX")
     v.add_argument("--brief", action="store_true", help="do not print the derived forms")
-    v.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
-                   help="topics run in parallel processes (default: up to 2)")
+    v.add_argument(
+        "--jobs",
+        type=int,
+        default=min(2, os.cpu_count() or 1),
+        help="topics run in parallel processes (default: up to 2)",
+    )
     v.add_argument("--list", action="store_true", help="list topics and checks, run nothing")
     v.set_defaults(func=cmd_verify)
     return parser

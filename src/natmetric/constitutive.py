@@ -66,10 +66,10 @@ def K_r3(gnat: sp.MatrixBase, g_inv: sp.MatrixBase) -> sp.Expr:
 class KDerivation:
     """K derived from the constraint, with the generic matrices it is written in."""
 
-    K: sp.Expr                # nu_*/nu solved from d/dt det(g_nat^ij) = 0
-    gnat_inv: sp.Matrix       # generic symmetric g_nat^ij (functions of t)
-    g_inv: sp.Matrix          # generic symmetric g^ij (symbols)
-    ddet: sp.Expr             # d/dt det(g_nat^ij) after substituting (r1)
+    K: sp.Expr  # nu_*/nu solved from d/dt det(g_nat^ij) = 0
+    gnat_inv: sp.Matrix  # generic symmetric g_nat^ij (functions of t)
+    g_inv: sp.Matrix  # generic symmetric g^ij (symbols)
+    ddet: sp.Expr  # d/dt det(g_nat^ij) after substituting (r1)
 
 
 def derive_K(n_d: int) -> KDerivation:
@@ -90,8 +90,11 @@ def derive_K(n_d: int) -> KDerivation:
             A[i, j] = A[j, i] = sp.Function(f"A{i + 1}{j + 1}")(t)
             B[i, j] = B[j, i] = sp.Symbol(f"B{i + 1}{j + 1}", real=True)
     ddet = det_plain(A).diff(t)
-    rates = {A[i, j].diff(t): -sy.nu * A[i, j] + sy.nu_star * B[i, j]
-             for i in range(n_d) for j in range(i, n_d)}
+    rates = {
+        A[i, j].diff(t): -sy.nu * A[i, j] + sy.nu_star * B[i, j]
+        for i in range(n_d)
+        for j in range(i, n_d)
+    }
     ddet = sp.expand(ddet.subs(rates))
     coeff = ddet.diff(sy.nu_star)
     nu_star = -ddet.subs(sy.nu_star, 0) / coeff
@@ -129,4 +132,4 @@ class ConstantRate:
     tau: sp.Expr = sy.tau
 
     def __call__(self, eps: sp.Expr) -> sp.Expr:
-        return 1 / self.tau
+        return sp.Integer(1) / self.tau

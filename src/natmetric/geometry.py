@@ -157,41 +157,54 @@ class LagrangianMap:
     def christoffel(self) -> list[sp.Matrix]:
         """Gamma^k_ij = grad xi^k . d_i d_j r; entry [k][i, j]."""
         n = self.n_d
-        second = [[self.r.diff(self.labels[i], self.labels[j]) for j in range(n)]
-                  for i in range(n)]
-        return [sp.Matrix(n, n, lambda i, j, k=k: (self.F_inv[k, :] * second[i][j])[0])
-                for k in range(n)]
+        second = [[self.r.diff(self.labels[i], self.labels[j]) for j in range(n)] for i in range(n)]
+        return [
+            sp.Matrix(n, n, lambda i, j, k=k: (self.F_inv[k, :] * second[i][j])[0])
+            for k in range(n)
+        ]
 
     @cached_property
     def christoffel_from_metric(self) -> list[sp.Matrix]:
         """Levi-Civita connection 1/2 g^kl (d_i g_jl + d_j g_il - d_l g_ij)."""
         n, g, gi, x = self.n_d, self.metric, self.inverse_metric, self.labels
         dg = [g.diff(x[m]) for m in range(n)]  # dg[m][i, j] = d_m g_ij
-        lower = [sp.Matrix(n, n, lambda i, j, el=el: (dg[i][j, el] + dg[j][i, el] - dg[el][i, j]) / 2)
-                 for el in range(n)]
-        return [sp.Matrix(n, n, lambda i, j, k=k: sum(gi[k, el] * lower[el][i, j]
-                                                      for el in range(n)))
-                for k in range(n)]
+        lower = [
+            sp.Matrix(n, n, lambda i, j, el=el: (dg[i][j, el] + dg[j][i, el] - dg[el][i, j]) / 2)
+            for el in range(n)
+        ]
+        return [
+            sp.Matrix(n, n, lambda i, j, k=k: sum(gi[k, el] * lower[el][i, j] for el in range(n)))
+            for k in range(n)
+        ]
 
     def covariant_derivative_vector(self, f: sp.MatrixBase) -> sp.Matrix:
         """nabla_j f^i = d_j f^i + Gamma^i_jk f^k; entry [i, j], (covariant-derivative)."""
         n, G, f = self.n_d, self.christoffel, sp.Matrix(f)
-        return sp.Matrix(n, n, lambda i, j: f[i].diff(self.labels[j])
-                         + sum(G[i][j, k] * f[k] for k in range(n)))
+        return sp.Matrix(
+            n, n, lambda i, j: f[i].diff(self.labels[j]) + sum(G[i][j, k] * f[k] for k in range(n))
+        )
 
     def covariant_derivative_covector(self, f: sp.MatrixBase) -> sp.Matrix:
         """nabla_i f_j = d_i f_j - Gamma^k_ij f_k; entry [i, j]."""
         n, G, f = self.n_d, self.christoffel, sp.Matrix(f)
-        return sp.Matrix(n, n, lambda i, j: f[j].diff(self.labels[i])
-                         - sum(G[k][i, j] * f[k] for k in range(n)))
+        return sp.Matrix(
+            n, n, lambda i, j: f[j].diff(self.labels[i]) - sum(G[k][i, j] * f[k] for k in range(n))
+        )
 
     def covariant_derivative_tensor(self, P: sp.MatrixBase) -> list[sp.Matrix]:
         """nabla_k P^ij = d_k P^ij + Gamma^i_kl P^lj + Gamma^j_kl P^il; entry [k][i, j]."""
         n, G, P = self.n_d, self.christoffel, sp.Matrix(P)
-        return [sp.Matrix(n, n, lambda i, j, k=k: P[i, j].diff(self.labels[k])
-                          + sum(G[i][k, el] * P[el, j] + G[j][k, el] * P[i, el]
-                                for el in range(n)))
-                for k in range(n)]
+        return [
+            sp.Matrix(
+                n,
+                n,
+                lambda i, j, k=k: (
+                    P[i, j].diff(self.labels[k])
+                    + sum(G[i][k, el] * P[el, j] + G[j][k, el] * P[i, el] for el in range(n))
+                ),
+            )
+            for k in range(n)
+        ]
 
     def divergence(self, P: sp.MatrixBase) -> sp.Matrix:
         """Contravariant components nabla_j P^ij of div P."""

@@ -43,8 +43,9 @@ class NaturalMetric:
     def subs(self, mapping: dict) -> NaturalMetric:
         """The same metric with its parameters replaced (e.g. by fields alpha(zeta, t))."""
         params = tuple(sp.sympify(p).subs(mapping) for p in self.params)
-        return NaturalMetric(self.matrix.subs(mapping), self.inverse.subs(mapping),
-                             params, self.name)
+        return NaturalMetric(
+            self.matrix.subs(mapping), self.inverse.subs(mapping), params, self.name
+        )
 
     @classmethod
     def from_matrix(
@@ -61,8 +62,12 @@ class NaturalMetric:
         if rows != cols:
             raise MetricShapeError(f"a metric must be square, got a {rows}x{cols} matrix")
         check_dimension(rows)
-        bad = [(i, j) for i in range(rows) for j in range(i + 1, rows)
-               if not exact_zero(m[i, j] - m[j, i])]
+        bad = [
+            (i, j)
+            for i in range(rows)
+            for j in range(i + 1, rows)
+            if not exact_zero(m[i, j] - m[j, i])
+        ]
         if bad:
             i, j = bad[0]
             raise NotSymmetricError(
@@ -124,7 +129,7 @@ def ldlt_factors(nat: NaturalMetric) -> tuple[sp.Matrix, sp.Matrix]:
     """(L, D) of a metric built by :func:`ldlt` (read back from its parameters)."""
     n = nat.n_d
     a = nat.params[: n - 1]
-    shears = iter(nat.params[n - 1:])
+    shears = iter(nat.params[n - 1 :])
     L = sp.eye(n)
     for i in range(n):
         for j in range(i):

@@ -122,7 +122,7 @@ def ldlt_rates(
         for j in range(i):
             N[i, j] = -nu * K * D[i, i] * Q[i, j]
     Ldot = L * N
-    shears = iter(nat.params[n - 1:])
+    shears = iter(nat.params[n - 1 :])
     for i in range(n):
         for j in range(i):
             rates[next(shears)] = Ldot[i, j]

@@ -55,8 +55,9 @@ class Record:
     def note(self, text: str) -> None:
         self.notes.append(text)
 
-    def expect(self, derived: object, printed: object, what: str, method: str = "auto",
-               **options) -> Verdict:
+    def expect(
+        self, derived: object, printed: object, what: str, method: str = "auto", **options
+    ) -> Verdict:
         verdict = compare(derived, printed, method=method, **options)
         self.methods.append(f"{what}: {verdict.method}")
         if not verdict.equal:
@@ -67,8 +68,9 @@ class Record:
             )
         return verdict
 
-    def expect_differs(self, derived: object, other: object, what: str, method: str = "auto",
-                       **options) -> Verdict:
+    def expect_differs(
+        self, derived: object, other: object, what: str, method: str = "auto", **options
+    ) -> Verdict:
         verdict = compare(derived, other, method=method, **options)
         self.methods.append(f"{what}: rejected as it should be ({verdict.method})")
         if verdict.equal:
@@ -104,11 +106,16 @@ class Check:
             self.func(record)
             return Result(self.label, self.title, True, time.perf_counter() - t0, record)
         except CheckFailed as exc:
-            return Result(self.label, self.title, False, time.perf_counter() - t0, record,
-                          str(exc))
+            return Result(self.label, self.title, False, time.perf_counter() - t0, record, str(exc))
         except Exception:  # a crash in a derivation is a failed check, reported in full
-            return Result(self.label, self.title, False, time.perf_counter() - t0, record,
-                          traceback.format_exc())
+            return Result(
+                self.label,
+                self.title,
+                False,
+                time.perf_counter() - t0,
+                record,
+                traceback.format_exc(),
+            )
 
 
 class Topic:
@@ -119,11 +126,13 @@ class Topic:
         self.title = title
         self.checks: list[Check] = []
 
-    def check(self, label: str, title: str) -> Callable[[Callable[[Record], None]],
-                                                          Callable[[Record], None]]:
+    def check(
+        self, label: str, title: str
+    ) -> Callable[[Callable[[Record], None]], Callable[[Record], None]]:
         def register(func: Callable[[Record], None]) -> Callable[[Record], None]:
             self.checks.append(Check(label, title, func))
             return func
+
         return register
 
     def run(self, printer: Printer | None = None) -> list[Result]:

@@ -25,10 +25,10 @@ class SlopeAnsatz:
     xi: sp.Symbol
     zeta: sp.Symbol
     t: sp.Symbol
-    X: sp.Expr          # X(zeta, t), the streamwise displacement
-    alpha: sp.Expr      # alpha(zeta, t) of (g1)
-    beta: sp.Expr       # beta(zeta, t) of (g1)
-    p: sp.Expr          # pressure p~(xi, zeta, t) of (d6), xi-dependence allowed
+    X: sp.Expr  # X(zeta, t), the streamwise displacement
+    alpha: sp.Expr  # alpha(zeta, t) of (g1)
+    beta: sp.Expr  # beta(zeta, t) of (g1)
+    p: sp.Expr  # pressure p~(xi, zeta, t) of (d6), xi-dependence allowed
 
     @cached_property
     def geometry(self) -> LagrangianMap:
@@ -119,7 +119,8 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
     proj = project_on_basis(g, momentum_residual(g, P, A.gravity))
     p_z = sp.Function(A.p.func.__name__)(zeta, t)  # p~ independent of xi (EqM.z), (BC.p)
     d_U = sp.solve(proj[0].subs(A.p, p_z).doit(), A.U.diff(t))[0].subs(
-        sp.sin(sy.theta), sy.G_x / sy.G)
+        sp.sin(sy.theta), sy.G_x / sy.G
+    )
     dzp = sp.solve(proj[1].subs(A.p, p_z).doit(), p_z.diff(zeta))[0]
 
     alpha = A.alpha
@@ -141,5 +142,4 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
 
     eps = change(eps_X)
     rates = {alpha: change(d_alpha), sigma: change(d_sigma), U: change(d_U)}
-    return SlopeSystem(A, (alpha, sigma, U), rates, eps, plasticity(eps),
-                       dzp.subs(to_fields))
+    return SlopeSystem(A, (alpha, sigma, U), rates, eps, plasticity(eps), dzp.subs(to_fields))

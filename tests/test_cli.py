@@ -1,0 +1,90 @@
+"""The natmetric command line: verify runs every derivation and lists every label."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+from natmetric.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# Every check the symbolic-core issue asks `natmetric verify` to list, by label.
+REQUIRED_LABELS = [
+    "(u3)",
+    "(g1.inv)",
+    "(gN.Cartesian)",
+    "(*P)",
+    "(sigma)",
+    "(Eps)",
+    "K=2/(2+Eps)",
+    "(g2)",
+    "(g3)",
+    "(*a)",
+    "(*s)",
+    "(*u)/(m1)",
+    "(EqM.x)",
+    "(EqM.z)",
+    "(BC.p)",
+    "(*n)",
+    "(z1)",
+    "(z2)",
+    "(z3)",
+    "(z4)",
+    "(*x)",
+    "(eqs:dt.g)",
+    "(NS)",
+    "(App.B)",
+    "(d6) from App.B",
+    "Eps scalar",
+    "sigma, P invariant",
+    "(d7) covariant",
+    "det forms",
+    "broken law",
+    "K (3-D)",
+    "(d7) L D L^T",
+    "(r3)",
+    "Christoffel",
+    "(acceleration)",
+]
+
+
+def test_verify_passes_and_lists_every_required_label(capsys):
+    assert main(["verify", "--brief"]) == 0
+    out = capsys.readouterr().out
+    summary = out.split("== summary ==")[1]
+    for label in REQUIRED_LABELS:
+        assert f"PASS  {label} " in summary, label
+    assert " 0 failed" in summary
+
+
+def test_verify_list_and_single_topic(capsys):
+    assert main(["verify", "--list"]) == 0
+    assert "slope_reduction" in capsys.readouterr().out
+    assert main(["verify", "--topic", "steady_state", "--latex"]) == 0
+    out = capsys.readouterr().out
+    assert "[PASS] (z3)" in out and "\\log" in out
+
+
+def test_unknown_topic_is_a_clear_error_with_exit_status_2(capsys):
+    assert main(["verify", "--topic", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown topic(s) nope" in err and "valid:" in err
+    assert main(["verify", "--jobs", "0"]) == 2
+
+
+def test_a_derivation_script_runs_on_its_own():
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "derivations" / "steady_state.py")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "[PASS] (z4)" in proc.stdout
+
+
+def test_console_script_is_installed():
+    proc = subprocess.run(
+        ["natmetric", "verify", "--list"], capture_output=True, text=True, timeout=120
+    )
+    assert proc.returncode == 0 and "appendix_b" in proc.stdout
