@@ -110,19 +110,25 @@ def main() -> int:
     print("\npeers, same run:")
     adj = timed_peer("adjugate", args.limit)
     inv = timed_peer("inv", args.limit)
-    print(f"  inverse metric: adjugate/det {fmt(adj, args.limit)}, Matrix.inv() "
-          f"{fmt(inv, args.limit)}  -> adjugate is {ratio(inv, adj, args.limit)} faster")
+    print(
+        f"  inverse metric: adjugate/det {fmt(adj, args.limit)}, Matrix.inv() "
+        f"{fmt(inv, args.limit)}  -> adjugate is {ratio(inv, adj, args.limit)} faster"
+    )
     dp = timed_peer("det_plain", args.limit)
     ds = timed_peer("det_sympy", args.limit)
-    print(f"  det of a 3x3 with large entries: det_plain {fmt(dp, args.limit)}, sympy det() "
-          f"{fmt(ds, args.limit)}  -> {ratio(ds, dp, args.limit)}")
+    print(
+        f"  det of a 3x3 with large entries: det_plain {fmt(dp, args.limit)}, sympy det() "
+        f"{fmt(ds, args.limit)}  -> {ratio(ds, dp, args.limit)}"
+    )
 
     if not args.skip_verify:
         walls = {}
         for jobs in (1, 2):
             t = time.perf_counter()
-            rc = subprocess.run([sys.executable, "-m", "natmetric.cli", "verify", "--brief",
-                                 "--jobs", str(jobs)], capture_output=True).returncode
+            rc = subprocess.run(
+                [sys.executable, "-m", "natmetric.cli", "verify", "--brief", "--jobs", str(jobs)],
+                capture_output=True,
+            ).returncode
             walls[jobs] = time.perf_counter() - t
             print(f"  natmetric verify --jobs {jobs}: {walls[jobs]:.1f} s (exit {rc})")
         print(f"  two jobs vs one: {walls[1] / walls[2]:.2f}x")

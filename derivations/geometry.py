@@ -12,7 +12,7 @@ from functools import cache
 import sympy as sp
 
 from natmetric.algebra import det_plain
-from natmetric.geometry import generic_map
+from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
 from natmetric.verification import Record, Topic
 
 topic = Topic("geometry", "Lagrangian kinematics and covariant derivatives, Appendix A")
@@ -57,6 +57,12 @@ def check_k7(rec: Record) -> None:
 
 @topic.check("Christoffel", "Gamma^k_ij from grad xi^k . d_i d_j r equals the Levi-Civita form")
 def check_christoffel(rec: Record) -> None:
+    xi, ze = label_symbols(2)
+    X = sp.Function("X")(ze, T)
+    slope = LagrangianMap([xi + X, ze], [xi, ze])
+    rec.show("Gamma^xi_ij of the slope map (u1)", slope.christoffel[0])
+    rec.show("Gamma^zeta_ij of the slope map (u1)", slope.christoffel[1])
+    rec.expect(slope.christoffel, slope.christoffel_from_metric, "slope map (u1)")
     for n in DIMS:
         m = _map(n)
         rec.expect(m.christoffel, m.christoffel_from_metric, f"n_d={n}")

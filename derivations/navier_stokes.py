@@ -95,6 +95,8 @@ def check_star_x(rec: Record) -> None:
         m = _maps()[n]
         k0, a1, k1, k1_sol = _series_solution(m)
         rec.expect(k0, [1], f"K = 1 at O(1), n_d={n}")
+        if n == 2:
+            rec.show("O(tau) coefficient of K, n_d=2 (det g written out)", sp.factor(k1_sol))
         rec.expect(
             k1_sol,
             -m.metric_det.diff(m.t) / (n * m.metric_det),

@@ -207,6 +207,27 @@ def _momentum():
     return g, P, res, proj
 
 
+@topic.check(
+    "(-div P)", "Appendix A: grad xi = (1, -X'), grad zeta = (0, 1) and the Cartesian -div P"
+)
+def check_div_p(rec: Record) -> None:
+    g, P, _, _ = _momentum()
+    rec.expect(g.dual_basis[0], sp.Matrix([1, -Xp]), "grad xi")
+    rec.expect(g.dual_basis[1], sp.Matrix([0, 1]), "grad zeta")
+    minus_div = -g.divergence_cartesian(P)
+    rec.show("-div P", minus_div)
+    s = _printed_sigma()
+    printed = -sp.Matrix([[1, 0], [-Xp, 1]]) * sp.Matrix([A.p.diff(xi), A.p.diff(zeta)]) + (
+        sy.S * sp.Matrix([s.diff(zeta), -exp(-al) * al.diff(zeta)])
+    )
+    rec.expect(minus_div, printed, "-div P as printed in Appendix A")
+    rec.expect(
+        g.acceleration,
+        g.contravariant(sp.Matrix([A.U.diff(t), 0])),
+        "d_t v = (d_t U, 0) in Cartesian form",
+    )
+
+
 @topic.check("(EqM.x)", "(d1) projected on d_xi r")
 def check_eqm_x(rec: Record) -> None:
     g, P, _res, proj = _momentum()

@@ -18,4 +18,3 @@ for field in system.fields:
     print(f"d_t {compact(field)} =", sp.simplify(compact(system.rates[field])))
 print("Eps =", compact(system.eps))
 print("nu(Eps) =", compact(system.nu_law))
-
