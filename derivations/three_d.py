@@ -70,9 +70,8 @@ def check_k_3d(rec: Record) -> None:
     )
 
 
-@topic.check("(d7) L D L^T", "closed-form rates of (a1, a2, l21, l31, l32) equal the generic solve")
-def check_ldlt_rates(rec: Record) -> None:
-    gi = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"G{min(i, j) + 1}{max(i, j) + 1}"))  # g^ij
+def _closed_vs_generic(rec: Record, gi: sp.Matrix, what: str, method: str = "auto"):
+    """Compare ldlt_rates with the generic solve of (d7) at K = (r3); return both."""
     nat = ldlt(3)
     red = reduce_relaxation(nat, gi)
     K = K_r3(nat.matrix, gi)
@@ -80,9 +79,16 @@ def check_ldlt_rates(rec: Record) -> None:
     rec.expect(
         [red.rates[p].subs(sy.K, K) for p in nat.params],
         [closed[p].subs(sy.K, K) for p in nat.params],
-        "rates, generic g^ij",
-        method="numeric",
+        what,
+        method=method,
     )
+    return nat, red, closed, K
+
+
+@topic.check("(d7) L D L^T", "closed-form rates of (a1, a2, l21, l31, l32) equal the generic solve")
+def check_ldlt_rates(rec: Record) -> None:
+    gi = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"G{min(i, j) + 1}{max(i, j) + 1}"))  # g^ij
+    nat, red, _, K = _closed_vs_generic(rec, gi, "rates, generic g^ij", method="numeric")
     rec.expect(
         red.K_consistent,
         K,
@@ -109,16 +115,7 @@ def check_slope_3d(rec: Record) -> None:
     X = sp.Function("X")(ze, T)
     m = LagrangianMap([xi + X, eta, ze], (xi, eta, ze))
     rec.expect(det_plain(m.metric), 1, "det g = 1 (k6b)")
-    nat = ldlt(3)
-    gi = m.inverse_metric
-    rates = ldlt_rates(nat, gi)
-    K = K_r3(nat.matrix, gi)
-    red = reduce_relaxation(nat, gi)
-    rec.expect(
-        [red.rates[p].subs(sy.K, K) for p in nat.params],
-        [rates[p].subs(sy.K, K) for p in nat.params],
-        "closed form = generic solve",
-    )
+    nat, _, rates, K = _closed_vs_generic(rec, m.inverse_metric, "closed form = generic solve")
     for p in nat.params:
         rec.show(f"d {p}/dt", sp.simplify(rates[p]))
     rec.show("K", sp.simplify(K))
