@@ -15,6 +15,7 @@ import sympy as sp
 
 from natmetric import symbols as sy
 from natmetric.geometry import LagrangianMap, T, label_symbols
+from natmetric.kernel_spec import KernelSpec, checked_rewrite
 from natmetric.natural_metric import NaturalMetric, paper_g1
 
 
@@ -143,3 +144,115 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
     eps = change(eps_X)
     rates = {alpha: change(d_alpha), sigma: change(d_sigma), U: change(d_U)}
     return SlopeSystem(A, (alpha, sigma, U), rates, eps, plasticity(eps), dzp.subs(to_fields))
+
+
+def kernel_spec() -> KernelSpec:
+    """The slope's (eqs:1D) as a kernel spec, in the nondimensional units of section IV D.
+
+    Units: S = rho = eta_p = 1 (time tau0 = eta_p/S, length l0 = eta_p/sqrt(rho S)),
+    so G_x becomes ``body_force`` = (rho G_x H / S) / (H / l0) and sigma_Y becomes
+    ``yield_stress`` = sigma_Y / S.  Rewrites for floating point, each checked
+    equal to the derived form: every exponential goes through em = expm1(alpha),
+    one per point, with 2 (cosh alpha - 1) = em^2/(1 + em) (no cancellation at
+    small alpha); the alpha rate is written with eps; nu(Eps) of (*3) is a
+    branch that is 0 for Eps <= (sigma_Y/S)^2, so Eps = 0 never divides.
+    """
+    from sympy.codegen.cfunctions import expm1
+
+    system = derive_system()
+    alpha_f, sigma_f, U_f = system.fields
+    zeta = system.ansatz.zeta
+    a, s, u = (sp.Symbol(n, real=True) for n in ("alpha", "sigma", "U"))
+    da, ds, du = (sp.Symbol(f"d_{n}", real=True) for n in ("alpha", "sigma", "U"))
+    eps_s, nu_s = sp.Symbol("eps", real=True), sp.Symbol("nu", real=True)
+    body, Y = sp.Symbol("body_force", real=True), sp.Symbol("yield_stress", real=True)
+    units = {sy.S: 1, sy.rho: 1, sy.eta_p: 1, sy.G_x: body, sy.sigma_Y: Y}
+    plain = {alpha_f.diff(zeta): da, sigma_f.diff(zeta): ds, U_f.diff(zeta): du}
+    fields = {alpha_f: a, sigma_f: s, U_f: u}
+
+    def to_plain(expr: sp.Expr) -> sp.Expr:
+        return expr.xreplace(plain).xreplace(fields).subs(units)
+
+    em = sp.Symbol("em", real=True)  # expm1(alpha): the one exponential per point
+    on_em = {em: expm1(a)}
+    eps = to_plain(system.eps)
+    # e^alpha = 1 + em, e^-alpha = 1/(1 + em), e^alpha + e^-alpha - 2 = em^2/(1 + em)
+    eps_code = checked_rewrite(eps, s**2 * (1 + em) + em**2 / (1 + em), "Eps", assume=on_em)
+    nu_derived = to_plain(system.nu_law).xreplace({eps: eps_s})
+    nu_code = sp.Piecewise((0, eps_s <= Y**2), (1 - Y / sp.sqrt(eps_s), True))
+    _check_branch(nu_derived, nu_code, eps_s, Y)
+    rates = []
+    for f in system.fields:
+        r = to_plain(system.rates[f]).subs(sy.nu, nu_s)
+        r_code = r.subs(sp.exp(a), 1 + em)
+        if f is alpha_f:  # eliminate sigma^2 in favour of eps
+            r = sp.cancel(r.subs(s**2, (eps_s - (sp.exp(a) + sp.exp(-a) - 2)) * sp.exp(-a)))
+            r_code = sp.cancel(r.subs(sp.exp(a), 1 + em))
+        rates.append(
+            checked_rewrite(
+                r.subs(eps_s, eps), r_code, f"d_t {f.func.__name__}", assume={eps_s: eps, **on_em}
+            )
+        )
+    doc = (
+        "(eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)\n"
+        "and nu(Eps) (*3), nondimensional (S = rho = eta_p = 1, section IV D).\n"
+        "Arguments: the fields, their d/dzeta, body_force = (rho G_x H/S)/(H/l0),\n"
+        "yield_stress = sigma_Y/S."
+    )
+    aux = (("em", expm1(a)), ("eps", eps_code), ("nu", nu_code))
+    return KernelSpec(
+        "slope", ("alpha", "sigma", "U"), ("body_force", "yield_stress"), aux, tuple(rates), doc
+    )
+
+
+def _check_branch(derived: sp.Expr, code: sp.Expr, eps: sp.Symbol, Y: sp.Symbol) -> None:
+    """nu as printed equals the derived Max form on both sides of the yield point."""
+    f_d = sp.lambdify((eps, Y), derived, "math")
+    f_c = sp.lambdify((eps, Y), code, "math")
+    for e in (1e-12, 0.003, 0.0899, 0.09, 0.0901, 0.5, 3.0):
+        for y in (0.0, 0.05, 0.3):
+            if e == 0 and y == 0:
+                continue
+            if abs(f_d(e, y) - f_c(e, y)) > 1e-15:
+                raise ArithmeticError(f"nu rewrite differs at Eps={e}, sigma_Y/S={y}")
+
+
+@dataclass(frozen=True)
+class SteadySolution:
+    """The steady flowing solution (z1)-(z4) and the yield height, derived from the system.
+
+    Expressions in the nondimensional case parameters: ``forcing`` = rho G_x H / S,
+    ``yield_`` = sigma_Y / S, depth ``zeta`` and thickness ``H`` (any length unit).
+    """
+
+    sigma: sp.Expr  # (z1)
+    alpha: sp.Expr  # (z3), valid where the paste flows
+    alpha_max: sp.Expr  # (z4)
+    zeta_yield: sp.Expr  # Eps(alpha(zeta_Y)) = (sigma_Y/S)^2, from (z2)-(z3)
+    symbols: tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]  # zeta, H, forcing, yield_
+
+
+def steady_solution() -> SteadySolution:
+    """Steady flow of the slope system: d_t U = 0 with (BC2), d_t alpha = 0 with nu != 0."""
+    system = derive_system()
+    alpha_f, sigma_f, U_f = system.fields
+    zeta = system.ansatz.zeta
+    H, q, Y = sp.symbols("H forcing yield_", positive=True)
+    f = sp.Function("f")
+    steady_U = system.rates[U_f].subs(sigma_f, f(zeta)).doit()
+    sig = sp.dsolve(sp.Eq(steady_U, 0), f(zeta), ics={f(H): 0}).rhs
+    sig = sp.simplify(sig.subs({sy.G_x: q * sy.S / (sy.rho * H)}))  # rho G_x H / S = forcing
+    a, s = sp.Symbol("a", real=True), sp.Symbol("s", positive=True)
+    y = sp.Symbol("y", positive=True)  # y = e^-2 alpha
+    # flowing steady state: nu != 0, so the factor of nu in d_t alpha (*a) vanishes
+    factor = sp.numer(sp.cancel(system.rates[alpha_f] / sy.nu)).subs({alpha_f: a, sigma_f: s})
+    factor_y = sp.expand(factor * sp.exp(-2 * a)).subs(sp.exp(-2 * a), y)
+    y_sol = sp.solve(factor_y, y)
+    if len(y_sol) != 1 or factor_y.has(a):
+        raise ArithmeticError(f"unexpected steady alpha equation: {factor_y}")
+    alpha_of_s = -sp.log(y_sol[0]) / 2
+    alpha = alpha_of_s.subs(s, sig)
+    eps_of_s = sp.simplify(system.eps.subs({alpha_f: alpha_of_s, sigma_f: s}))
+    s_Y = [r for r in sp.solve(sp.Eq(eps_of_s, Y**2), s) if r.is_positive]
+    zeta_Y = sp.solve(sp.Eq(sig, s_Y[0]), zeta)[0]
+    return SteadySolution(sig, alpha, alpha.subs(zeta, 0), zeta_Y, (zeta, H, q, Y))

@@ -1,0 +1,183 @@
+"""Code generation: a scene's :class:`KernelSpec` -> a committed Python module.
+
+The generated module holds, for each scene, a numba-compiled pointwise kernel
+``rates(fields..., d_fields..., params...)`` returning the time derivative of
+every field, and a plain-numpy reference ``rates_numpy`` with the same
+signature working on arrays.  Common subexpressions are shared (one exp per
+point).  The header names the command that regenerates the file and the
+sha256 of the symbolic input; ``natmetric codegen --check`` fails when the
+committed file differs from what the symbolic layer generates now.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+from natmetric.kernel_spec import KernelSpec
+
+GENERATED_DIR = Path(__file__).parent / "generated"
+GENERATOR_VERSION = "1"
+
+
+@dataclass(frozen=True)
+class Target:
+    """One generated module: its file name and the function building its spec."""
+
+    module: str
+    build: Callable[[], KernelSpec]
+
+    @property
+    def path(self) -> Path:
+        return GENERATED_DIR / f"{self.module}.py"
+
+
+def targets() -> list[Target]:
+    from natmetric.scenes.slope import kernel_spec as slope_spec
+
+    return [Target("slope_kernel", slope_spec)]
+
+
+def _body(spec: KernelSpec, printer, indent: str = "    ") -> list[str]:
+    """Auxiliaries in order (each may use the ones before), then the rates with
+    their common subexpressions shared."""
+    lines = [f"{indent}{name} = {printer.doprint(expr)}" for name, expr in spec.aux]
+    reps, reduced = sp.cse(
+        list(spec.rates), symbols=sp.numbered_symbols("_x"), optimizations="basic"
+    )
+    lines += [f"{indent}{printer.doprint(s)} = {printer.doprint(e)}" for s, e in reps]
+    outs = []
+    for name, expr in zip(spec.fields, reduced, strict=True):
+        lines.append(f"{indent}r_{name} = {printer.doprint(expr)}")
+        outs.append(f"r_{name}")
+    lines.append(f"{indent}return {', '.join(outs)}")
+    return lines
+
+
+def _needed(spec: KernelSpec, expr: sp.Expr, printer) -> list[str]:
+    """Lines unpacking q, p and computing the auxiliaries that ``expr`` uses, in order."""
+    need = {str(s) for s in expr.free_symbols}
+    aux_lines = []
+    for name, aux in reversed(spec.aux):
+        if name in need:
+            aux_lines.insert(0, f"    {name} = {printer.doprint(aux)}")
+            need |= {str(s) for s in aux.free_symbols}
+    unpack = [f"    {n} = q[{k}]" for k, n in enumerate(spec.fields) if n in need]
+    unpack += [f"    {n} = p[{k}]" for k, n in enumerate(spec.params) if n in need]
+    return unpack + aux_lines
+
+
+def characteristic_speed(spec: KernelSpec) -> sp.Expr:
+    """max |lambda| over the eigenvalues of A = d(rates)/d(d_fields), derived here."""
+    d_syms = [spec.symbol(f"d_{f}") for f in spec.fields]
+    A = sp.Matrix([[sp.diff(r, d) for d in d_syms] for r in spec.rates])
+    lams = [sp.simplify(lam) for lam in A.eigenvals()]
+    nonzero = [sp.Abs(lam) for lam in lams if lam != 0]
+    if not nonzero:
+        return sp.Integer(0)
+    return nonzero[0] if len(set(nonzero)) == 1 or len(nonzero) == 1 else sp.Max(*nonzero)
+
+
+def render(spec: KernelSpec) -> str:
+    """The full text of the generated module for ``spec``."""
+    args = ", ".join(spec.arguments())
+    head = [
+        f'"""Generated kernel for the {spec.name} scene -- do not edit by hand.',
+        "",
+        "Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this",
+        "file is stale.  Source: natmetric.scenes."
+        f"{spec.name}.kernel_spec (derived by the symbolic core).",
+        f"Symbolic input sha256: {spec.digest()}",
+        f"Generator version: {GENERATOR_VERSION}",
+        "",
+        *spec.doc.strip().splitlines(),
+        *[f"Note: {n}" for n in spec.notes],
+        '"""',
+        "",
+        "import math",
+        "",
+        "import numpy",
+        "",
+        "from natmetric.jit import njit",
+        "",
+        f"NAME = {spec.name!r}",
+        f"FIELDS = {spec.fields!r}",
+        f"PARAMS = {spec.params!r}",
+        f"SOURCE_SHA256 = {spec.digest()!r}",
+        "",
+        "",
+        "@njit",
+        f"def rates({args}):",
+        '    """Time derivatives of the fields at one point (compiled)."""',
+    ]
+    py = PythonCodePrinter({"fully_qualified_modules": True, "standard": "python3"})
+    npy = NumPyPrinter({"fully_qualified_modules": True})
+    lines = head + _body(spec, py)
+    nf, npar = len(spec.fields), len(spec.params)
+    call = ", ".join(
+        [f"q[{k}]" for k in range(nf)]
+        + [f"dq[{k}]" for k in range(nf)]
+        + [f"p[{k}]" for k in range(npar)]
+    )
+    lines += [
+        "",
+        "",
+        "@njit",
+        "def rates_into(q, dq, p, out):",
+        '    """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""',
+        f"    r = rates({call})",
+    ]
+    lines += [f"    out[{k}] = r[{k}]" for k in range(nf)]
+    lines += [
+        "",
+        "",
+        "@njit",
+        "def wave_speed(q, p):",
+        '    """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""',
+    ]
+    speed = characteristic_speed(spec)
+    lines += [*_needed(spec, speed, py), f"    return {py.doprint(speed)}"]
+    fargs = ", ".join([*spec.fields, *spec.params])
+    lines += [
+        "",
+        "",
+        f"def aux_numpy({fargs}):",
+        '    """The auxiliary quantities (e.g. Eps, nu) on numpy arrays, as a dict."""',
+    ]
+    lines += [f"    {name} = {npy.doprint(expr)}" for name, expr in spec.aux]
+    lines += ["    return {" + ", ".join(f"{n!r}: {n}" for n, _ in spec.aux) + "}"]
+    lines += [
+        "",
+        "",
+        f"def rates_numpy({args}):",
+        '    """The same on numpy arrays: the plain reference for the compiled kernel."""',
+    ]
+    lines += _body(spec, npy)
+    return "\n".join(lines) + "\n"
+
+
+def write_all() -> list[Path]:
+    """Regenerate every target; return the paths written."""
+    GENERATED_DIR.mkdir(exist_ok=True)
+    init = GENERATED_DIR / "__init__.py"
+    if not init.exists():
+        init.write_text('"""Generated kernels (see natmetric.codegen); do not edit."""\n')
+    out = []
+    for t in targets():
+        t.path.write_text(render(t.build()))
+        out.append(t.path)
+    return out
+
+
+def stale() -> list[str]:
+    """Names of targets whose committed file differs from a fresh generation."""
+    bad = []
+    for t in targets():
+        if not t.path.exists() or t.path.read_text() != render(t.build()):
+            bad.append(t.module)
+    return bad

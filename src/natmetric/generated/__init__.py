@@ -1,0 +1,1 @@
+"""Generated kernels (see natmetric.codegen); do not edit."""

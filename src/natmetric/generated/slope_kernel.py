@@ -1,0 +1,71 @@
+"""Generated kernel for the slope scene -- do not edit by hand.
+
+Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
+file is stale.  Source: natmetric.scenes.slope.kernel_spec (derived by the symbolic core).
+Symbolic input sha256: edb46d2065d6eb31b7a7e239615f0f48880dab275461246abcda470714810b52
+Generator version: 1
+
+(eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)
+and nu(Eps) (*3), nondimensional (S = rho = eta_p = 1, section IV D).
+Arguments: the fields, their d/dzeta, body_force = (rho G_x H/S)/(H/l0),
+yield_stress = sigma_Y/S.
+"""
+
+import math
+
+import numpy
+
+from natmetric.jit import njit
+
+NAME = 'slope'
+FIELDS = ('alpha', 'sigma', 'U')
+PARAMS = ('body_force', 'yield_stress')
+SOURCE_SHA256 = 'edb46d2065d6eb31b7a7e239615f0f48880dab275461246abcda470714810b52'
+
+
+@njit
+def rates(alpha, sigma, U, d_alpha, d_sigma, d_U, body_force, yield_stress):
+    """Time derivatives of the fields at one point (compiled)."""
+    em = math.expm1(alpha)
+    eps = em**2/(em + 1) + sigma**2*(em + 1)
+    nu = ((0) if (eps <= yield_stress**2) else (1 - yield_stress/math.sqrt(eps)))
+    r_alpha = -nu*(2*em - eps)/(eps + 2)
+    r_sigma = d_U/(em + 1) - nu*sigma
+    r_U = body_force + d_sigma
+    return r_alpha, r_sigma, r_U
+
+
+@njit
+def rates_into(q, dq, p, out):
+    """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""
+    r = rates(q[0], q[1], q[2], dq[0], dq[1], dq[2], p[0], p[1])
+    out[0] = r[0]
+    out[1] = r[1]
+    out[2] = r[2]
+
+
+@njit
+def wave_speed(q, p):
+    """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""
+    alpha = q[0]
+    em = math.expm1(alpha)
+    return abs(math.sqrt(1/(em + 1)))
+
+
+def aux_numpy(alpha, sigma, U, body_force, yield_stress):
+    """The auxiliary quantities (e.g. Eps, nu) on numpy arrays, as a dict."""
+    em = numpy.expm1(alpha)
+    eps = em**2/(em + 1) + sigma**2*(em + 1)
+    nu = numpy.select([numpy.less_equal(eps, yield_stress**2),True], [0,1 - yield_stress/numpy.sqrt(eps)], default=numpy.nan)
+    return {'em': em, 'eps': eps, 'nu': nu}
+
+
+def rates_numpy(alpha, sigma, U, d_alpha, d_sigma, d_U, body_force, yield_stress):
+    """The same on numpy arrays: the plain reference for the compiled kernel."""
+    em = numpy.expm1(alpha)
+    eps = em**2/(em + 1) + sigma**2*(em + 1)
+    nu = numpy.select([numpy.less_equal(eps, yield_stress**2),True], [0,1 - yield_stress/numpy.sqrt(eps)], default=numpy.nan)
+    r_alpha = -nu*(2*em - eps)/(eps + 2)
+    r_sigma = d_U/(em + 1) - nu*sigma
+    r_U = body_force + d_sigma
+    return r_alpha, r_sigma, r_U

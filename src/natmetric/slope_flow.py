@@ -1,0 +1,294 @@
+"""The slope flow of section IV: cases, the integration, and the paper's observables.
+
+A :class:`SlopeCase` is the paper's nondimensional triple (h = H/l0,
+forcing = rho G_x H / S, yield_ = sigma_Y / S) with the forcing time T* and
+the end time (in tau0 = eta_p/S), plus the resolution.  :func:`run_slope`
+integrates the generated kernel (natmetric.generated.slope_kernel) with the
+Richtmyer scheme of natmetric.solver from (alpha, sigma~, U) = (0, 0, 0), the
+forcing on for 0 < t < T* and off after, and returns the observables the paper
+reports (section IV E).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from functools import cache
+
+import numpy as np
+
+from natmetric.errors import NatmetricInputError
+from natmetric.solver import CFL_LIMIT, OK, STATUS, make_integrator
+
+#: Default Courant number: below the scheme's limit of 1 with a margin for the
+#: boundary closure and for alpha < 0 (wave speed e^{-alpha/2} > 1).
+DEFAULT_CFL = 0.8
+DEFAULT_CELLS = 200
+MIN_CELLS = 8
+#: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
+STEADY_TOLERANCE = 0.02
+#: A field beyond this magnitude is reported as runaway, not integrated further.
+RUNAWAY_LIMIT = 1e6
+SAMPLE_INTERVAL = 0.05  # tau0 between samples of max alpha
+
+
+@dataclass(frozen=True)
+class SlopeCase:
+    """One slope-flow case in the units of section IV D."""
+
+    h: float
+    forcing: float
+    yield_: float
+    t_star: float = 100.0
+    t_end: float = 200.0
+    cells: int = DEFAULT_CELLS
+    cfl: float = DEFAULT_CFL
+
+    def __post_init__(self) -> None:
+        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl"):
+            v = getattr(self, name)
+            if not isinstance(v, int | float) or not math.isfinite(v):
+                raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
+        if self.h <= 0:
+            raise NatmetricInputError(f"--h (H/l0) must be > 0, got {self.h}")
+        if self.forcing < 0:
+            raise NatmetricInputError(f"--forcing (rho G_x H/S) must be >= 0, got {self.forcing}")
+        if not 0 <= self.yield_ < 1:
+            raise NatmetricInputError(
+                f"--yield (sigma_Y/S) must be in [0, 1) (the model assumes sigma_Y < S), "
+                f"got {self.yield_}"
+            )
+        if self.t_star < 0:
+            raise NatmetricInputError(f"--t-star must be >= 0, got {self.t_star}")
+        if self.t_end <= 0 or self.t_star > self.t_end:
+            raise NatmetricInputError(
+                f"--t-end must be > 0 and >= --t-star, got t-star={self.t_star}, t-end={self.t_end}"
+            )
+        if not isinstance(self.cells, int) or self.cells < MIN_CELLS:
+            raise NatmetricInputError(
+                f"--cells must be an integer >= {MIN_CELLS} (the boundary closure needs three "
+                f"nodes per side), got {self.cells!r}"
+            )
+        if not 0 < self.cfl <= CFL_LIMIT:
+            raise NatmetricInputError(
+                f"--cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}"
+            )
+
+    @classmethod
+    def from_dimensional(
+        cls,
+        H: float,
+        S: float,
+        rho: float,
+        eta_p: float,
+        sigma_Y: float,
+        G_x: float,
+        T_star: float,
+        T_end: float,
+        **kw,
+    ) -> SlopeCase:
+        """Convert consistent dimensional units: tau0 = eta_p/S, l0 = eta_p/sqrt(rho S)."""
+        for name, v in (("H", H), ("S", S), ("rho", rho), ("eta_p", eta_p)):
+            if not (math.isfinite(v) and v > 0):
+                raise NatmetricInputError(f"{name} must be a finite positive number, got {v}")
+        tau0 = eta_p / S
+        l0 = eta_p / math.sqrt(rho * S)
+        return cls(
+            h=H / l0,
+            forcing=rho * G_x * H / S,
+            yield_=sigma_Y / S,
+            t_star=T_star / tau0,
+            t_end=T_end / tau0,
+            **kw,
+        )
+
+
+def _flag(name: str) -> str:
+    return "--" + name.rstrip("_").replace("_", "-")
+
+
+@cache
+def _kernel():
+    from natmetric.generated import slope_kernel as k
+
+    return k, make_integrator(k.rates_into, k.wave_speed)
+
+
+@dataclass
+class SlopeResult:
+    """Observables of one run (section IV E); every number is finite or None."""
+
+    case: SlopeCase
+    status: str
+    regime: str
+    alpha_max_forced: float | None
+    forced_spread: float | None
+    forced_steady: bool
+    alpha_max_residual: float | None
+    residual_steady: bool
+    yield_height: float | None
+    yield_height_steady: float | None
+    alpha_max_steady: float | None
+    cells: int
+    dt: float
+    steps: int
+    wall_seconds: float
+    times: np.ndarray = field(repr=False)
+    alpha_max: np.ndarray = field(repr=False)
+    zeta: np.ndarray = field(repr=False)
+    snapshot_times: np.ndarray = field(repr=False)
+    snapshots: np.ndarray = field(repr=False)  # [k, field, node]
+
+    def summary(self) -> dict:
+        """The JSON fields of `natmetric slope --json`."""
+        keys = (
+            "status",
+            "regime",
+            "alpha_max_forced",
+            "forced_steady",
+            "alpha_max_residual",
+            "residual_steady",
+            "yield_height",
+            "yield_height_steady",
+            "alpha_max_steady",
+            "cells",
+            "dt",
+            "steps",
+            "wall_seconds",
+        )
+        out = {"case": {k.rstrip("_"): v for k, v in asdict(self.case).items()}}
+        out.update({k: _finite(getattr(self, k)) for k in keys})
+        return out
+
+
+def _finite(v):
+    if isinstance(v, float | np.floating):
+        return float(v) if math.isfinite(v) else None
+    if isinstance(v, np.bool_):
+        return bool(v)
+    return v
+
+
+def regime_of(forcing: float, yield_: float) -> str:
+    """The paper's regimes by rho G_x H against sigma_Y and S (section IV E)."""
+    if forcing >= 1:
+        return "runaway"
+    if forcing < yield_ / 2 or forcing == 0:
+        return "elastic"
+    if forcing <= yield_:
+        return "unsteady"
+    return "steady-yield"
+
+
+@cache
+def _steady():
+    import sympy as sp
+
+    from natmetric.scenes.slope import steady_solution
+
+    sol = steady_solution()
+    _, H, q, Y = sol.symbols
+    return (
+        sp.lambdify((H, q, Y), sol.zeta_yield, "math"),
+        sp.lambdify((q,), sol.alpha_max, "math"),
+    )
+
+
+def steady_prediction(case: SlopeCase) -> tuple[float | None, float | None]:
+    """(zeta_Y, max alpha) of the analytic steady solution (z2)-(z4); None below yield."""
+    if not case.yield_ < case.forcing < 1:
+        return None, None
+    zeta_Y, alpha_max = _steady()
+    return max(0.0, zeta_Y(case.h, case.forcing, case.yield_)), alpha_max(case.forcing)
+
+
+def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
+    sel = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
+    if not sel.any():
+        return None, None, False
+    w = v[sel]
+    mean, spread = float(w.mean()), float(w.max() - w.min())
+    return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
+
+
+def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
+    """Integrate one case and compute its observables."""
+    k, integrate = _kernel()
+    n = case.cells
+    dz = case.h / n
+    dt = case.cfl * dz  # the wave speed is e^{-alpha/2} = 1 at alpha = 0
+    n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
+    dt = case.t_end / n_steps
+    step_off = round(case.t_star / dt)
+    sample_every = max(1, round(SAMPLE_INTERVAL / dt))
+    t_window = 0.75 * case.t_star
+    wanted = sorted({*snapshot_times, t_window, case.t_end})
+    snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
+    snaps = np.full((len(wanted), 3, n + 1), np.nan)
+    history = np.full(n_steps // sample_every + 1, np.nan)
+    q = np.zeros((3, n + 1))
+    p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
+    p_off = np.array([0.0, case.yield_])
+    t0 = time.perf_counter()
+    status, done = integrate(
+        q,
+        dz,
+        dt,
+        n_steps,
+        p_on,
+        p_off,
+        step_off,
+        2,
+        0.0,
+        1,
+        0.0,
+        sample_every,
+        0,
+        history,
+        snap_steps,
+        snaps,
+        RUNAWAY_LIMIT,
+    )
+    wall = time.perf_counter() - t0
+    times = np.arange(history.size) * sample_every * dt
+    ok = status == OK
+    valid = np.isfinite(history)
+    times, amax = times[valid], history[valid]
+    forced = _window_stats(times, amax, 0.5 * case.t_star, t_window)
+    resid_t0 = case.t_end - 0.25 * (case.t_end - case.t_star)
+    resid = _window_stats(times, amax, resid_t0, case.t_end)
+    zeta = np.linspace(0.0, case.h, n + 1)
+    y_height = None
+    k_w = wanted.index(t_window)
+    if ok and np.isfinite(snaps[k_w]).all():
+        a, s, u = snaps[k_w]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nu = k.aux_numpy(a, s, u, p_on[0], p_on[1])["nu"]
+        frozen = np.nonzero(nu == 0)[0]
+        if (nu > 0).any() and frozen.size:
+            y_height = float(zeta[frozen[0]])
+    zY, amax_steady = steady_prediction(case)
+    regime = regime_of(case.forcing, case.yield_) if ok else "runaway"
+    return SlopeResult(
+        case=case,
+        status=STATUS[status],
+        regime=regime,
+        alpha_max_forced=forced[0] if ok else None,
+        forced_spread=forced[1] if ok else None,
+        forced_steady=forced[2] and ok,
+        alpha_max_residual=float(amax[-1]) if ok and amax.size else None,
+        residual_steady=resid[2] and ok,
+        yield_height=y_height,
+        yield_height_steady=zY,
+        alpha_max_steady=amax_steady,
+        cells=n,
+        dt=dt,
+        steps=int(done),
+        wall_seconds=wall,
+        times=times,
+        alpha_max=amax,
+        zeta=zeta,
+        snapshot_times=np.array(wanted),
+        snapshots=snaps,
+    )

@@ -1,0 +1,159 @@
+"""Two-step Lax-Wendroff (Richtmyer) for a column of fields q(zeta, t) on 0 <= zeta <= H.
+
+The scheme works on any generated kernel ``rates_into(q, dq, p, out)`` giving
+d_t q as a function of q and d q / d zeta (the generated modules in
+natmetric.generated); it never sees the equations themselves.  On nodes
+zeta_j = j dz, j = 0..N:
+
+* half step, at midpoints j + 1/2 (j = 0..N-1):
+  q_{j+1/2} = (q_j + q_{j+1})/2 + dt/2 R((q_j + q_{j+1})/2, (q_{j+1} - q_j)/dz);
+* full step, interior nodes: q_j <- q_j + dt R((q_{j-1/2} + q_{j+1/2})/2,
+  (q_{j+1/2} - q_{j-1/2})/dz).
+
+Boundary nodes (the documented treatment): the half-cell next to each end is
+used in place of the missing midpoint.  A predictor
+q~_b = q_b + dt/2 R(q_b, D q_b) with the second-order one-sided difference D,
+then q_b <- q_b + dt R((q~_b + q_{b+-1/2})/2, +-(q_{b+-1/2} - q~_b)/(dz/2)).
+Dirichlet conditions (for the slope: U = 0 at zeta = 0 (BC1), sigma~ = 0 at
+zeta = H (BC2)) are imposed on the predictor and after every step; the other
+fields at the ends follow from the kernel.  Tested by the steady state (z1),
+(z3) and by resolution convergence.
+
+Stops cleanly, never returning NaN: a non-finite value, a field beyond
+``limit`` (runaway) or a local Courant number above 1 ends the run with a
+status code.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from natmetric.jit import njit
+
+OK, NON_FINITE, RUNAWAY, CFL_EXCEEDED = 0, 1, 2, 3
+STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: "cfl-exceeded"}
+
+#: Richtmyer's scheme is stable for Courant numbers up to 1.
+CFL_LIMIT = 1.0
+
+
+def make_integrator(rates_into, wave_speed):
+    """Compile an integrator for one generated kernel.
+
+    ``wave_speed(q, p)`` is the largest characteristic speed at a node (for the
+    Courant check).  Returns ``integrate(q, dz, dt, n_steps, p_on, p_off,
+    step_off, lo_field, lo_value, hi_field, hi_value, sample_every, watch,
+    history, snap_steps, snaps, limit) -> (status, steps_done)``, which updates
+    ``q[field, node]`` in place, records max over nodes of field ``watch`` in
+    ``history`` every ``sample_every`` steps and copies q into ``snaps[k]`` at
+    step ``snap_steps[k]``.
+    """
+
+    @njit
+    def one_sided(q, j, side, dz, out):
+        nf = q.shape[0]
+        for f in range(nf):
+            if side == 0:
+                out[f] = (-3.0 * q[f, 0] + 4.0 * q[f, 1] - q[f, 2]) / (2.0 * dz)
+            else:
+                out[f] = (3.0 * q[f, j] - 4.0 * q[f, j - 1] + q[f, j - 2]) / (2.0 * dz)
+
+    @njit
+    def step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf):
+        nf, nn = q.shape
+        mid, dq, r, qt = buf[0], buf[1], buf[2], buf[3]
+        for j in range(nn - 1):  # half step at midpoints
+            for f in range(nf):
+                mid[f] = 0.5 * (q[f, j] + q[f, j + 1])
+                dq[f] = (q[f, j + 1] - q[f, j]) / dz
+            rates_into(mid, dq, p, r)
+            for f in range(nf):
+                half[f, j] = mid[f] + 0.5 * dt * r[f]
+        for j in range(1, nn - 1):  # full step, interior
+            for f in range(nf):
+                mid[f] = 0.5 * (half[f, j - 1] + half[f, j])
+                dq[f] = (half[f, j] - half[f, j - 1]) / dz
+            rates_into(mid, dq, p, r)
+            for f in range(nf):
+                new[f, j] = q[f, j] + dt * r[f]
+        for side in range(2):  # boundary nodes on half cells
+            j = 0 if side == 0 else nn - 1
+            for f in range(nf):
+                mid[f] = q[f, j]
+            one_sided(q, j, side, dz, dq)
+            rates_into(mid, dq, p, r)
+            for f in range(nf):
+                qt[f] = q[f, j] + 0.5 * dt * r[f]
+            if side == 0:
+                qt[lo_field] = lo_value
+            else:
+                qt[hi_field] = hi_value
+            hj = 0 if side == 0 else nn - 2
+            sign = 1.0 if side == 0 else -1.0
+            for f in range(nf):
+                mid[f] = 0.5 * (qt[f] + half[f, hj])
+                dq[f] = sign * (half[f, hj] - qt[f]) / (0.5 * dz)
+            rates_into(mid, dq, p, r)
+            for f in range(nf):
+                new[f, j] = q[f, j] + dt * r[f]
+        new[lo_field, 0] = lo_value
+        new[hi_field, nn - 1] = hi_value
+        for f in range(nf):
+            for j in range(nn):
+                q[f, j] = new[f, j]
+
+    @njit
+    def integrate(
+        q,
+        dz,
+        dt,
+        n_steps,
+        p_on,
+        p_off,
+        step_off,
+        lo_field,
+        lo_value,
+        hi_field,
+        hi_value,
+        sample_every,
+        watch,
+        history,
+        snap_steps,
+        snaps,
+        limit,
+    ):
+        nf, nn = q.shape
+        half = np.zeros((nf, nn - 1))
+        new = np.zeros((nf, nn))
+        buf = np.zeros((4, nf))
+        k_snap = 0
+        q[lo_field, 0] = lo_value
+        q[hi_field, nn - 1] = hi_value
+        for n in range(n_steps + 1):
+            while k_snap < snap_steps.shape[0] and snap_steps[k_snap] == n:
+                snaps[k_snap, :, :] = q
+                k_snap += 1
+            if n % sample_every == 0:
+                m = q[watch, 0]
+                for j in range(1, nn):
+                    m = max(m, q[watch, j])
+                history[n // sample_every] = m
+            if n == n_steps:
+                break
+            courant = 0.0
+            for j in range(nn):
+                courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
+            if courant > CFL_LIMIT:
+                return CFL_EXCEEDED, n
+            p = p_on if n < step_off else p_off
+            step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf)
+            for f in range(nf):
+                for j in range(nn):
+                    v = q[f, j]
+                    if not np.isfinite(v):
+                        return NON_FINITE, n + 1
+                    if abs(v) > limit:
+                        return RUNAWAY, n + 1
+        return OK, n_steps
+
+    return integrate
