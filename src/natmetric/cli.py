@@ -3,6 +3,13 @@
 Commands:
   natmetric verify [--topic NAME ...] [--latex] [--brief] [--jobs N] [--list]
       run the derivation checks of derivations/ and print each by its paper label.
+  natmetric codegen [--check]
+      regenerate the generated kernels (or fail if the committed ones are stale).
+  natmetric derive slope [--json | --latex]
+      the slope's reduced system (eqs:1D) as derived by the symbolic core.
+  natmetric slope --h H --forcing F --yield Y [--t-star T] [--t-end T] [--cells N]
+                  [--cfl C] [--json] [--plot FILE]
+      integrate one slope-flow case and report the paper's observables.
 """
 
 from __future__ import annotations
@@ -81,6 +88,117 @@ def cmd_verify(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def cmd_codegen(args: argparse.Namespace) -> int:
+    from natmetric import codegen
+
+    if args.check:
+        bad = codegen.stale()
+        if bad:
+            print(
+                f"stale generated code: {', '.join(bad)}; run `natmetric codegen`", file=sys.stderr
+            )
+            return 1
+        print("generated code is fresh: " + ", ".join(t.module for t in codegen.targets()))
+        return 0
+    for path in codegen.write_all():
+        print(f"wrote {path}")
+    return 0
+
+
+def derive_slope_json() -> dict:
+    """`natmetric derive slope --json`: the derived system in the paper's dimensional symbols."""
+    import sympy as sp
+
+    from natmetric import symbols as sy
+    from natmetric.scenes.slope import derive_system
+
+    system = derive_system()
+    field_names = ("alpha", "sigma", "U")
+    names = {f: sp.Function(n)(*f.args) for f, n in zip(system.fields, field_names, strict=True)}
+
+    def text(e: sp.Expr) -> str:
+        return sp.sstr(e.subs(sy.nu, system.nu_law).xreplace(names))
+
+    return {
+        "scene": "slope",
+        "fields": list(field_names),
+        "coordinates": ["zeta", "t"],
+        "rates": {
+            n: text(system.rates[f]) for f, n in zip(system.fields, field_names, strict=True)
+        },
+        "eps": text(system.eps),
+        "nu": text(system.nu_law),
+        "equations": {"alpha": "(*a)", "sigma": "(*s)", "U": "(*u)", "eps": "(Eps)", "nu": "(*3)"},
+    }
+
+
+def cmd_derive(args: argparse.Namespace) -> int:
+    import json
+
+    import sympy as sp
+
+    from natmetric.scenes.slope import derive_system
+    from natmetric.verification import compact
+
+    if args.scene != "slope":
+        raise NatmetricInputError(f"derive: unknown scene {args.scene!r}; valid: slope")
+    if args.json:
+        print(json.dumps(derive_slope_json(), indent=2))
+        return 0
+    system = derive_system()
+    labels = dict(zip(system.fields, ("(*a)", "(*s)", "(*u)"), strict=True))
+    for f in system.fields:
+        rhs = sp.simplify(compact(system.rates[f]))
+        name = compact(f)
+        if args.latex:
+            print(f"{labels[f]}: \\partial_t {sp.latex(name)} = {sp.latex(rhs)}")
+        else:
+            print(f"{labels[f]}  d_t {name} = {rhs}")
+    eps, nu = compact(system.eps), compact(system.nu_law)
+    print(f"(Eps): {sp.latex(eps) if args.latex else eps}")
+    print(f"(*3):  nu = {sp.latex(nu) if args.latex else nu}")
+    return 0
+
+
+def cmd_slope(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.slope_flow import SlopeCase, run_slope
+
+    case = SlopeCase(
+        h=args.h,
+        forcing=args.forcing,
+        yield_=args.yield_,
+        t_star=args.t_star,
+        t_end=args.t_end,
+        cells=args.cells,
+        cfl=args.cfl,
+    )
+    if args.plot:
+        _require_matplotlib()
+    early = tuple(t for t in (5, 10, 25, 50) if t < case.t_end)
+    panel_times = (*early, case.t_star, 0.5 * (case.t_star + case.t_end), case.t_end)
+    result = run_slope(case, snapshot_times=panel_times)
+    if args.plot:
+        from natmetric.figures import slope_panels
+
+        slope_panels(result, args.plot)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>20}: {value}")
+    return 0
+
+
+def _require_matplotlib() -> None:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError as exc:  # pragma: no cover - depends on the installed extras
+        raise NatmetricInputError("--plot needs matplotlib: pip install 'natmetric[plot]'") from exc
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="natmetric", description="Lagrangian continuum mechanics on a relaxing natural metric."
@@ -98,6 +216,32 @@ def build_parser() -> argparse.ArgumentParser:
     )
     v.add_argument("--list", action="store_true", help="list topics and checks, run nothing")
     v.set_defaults(func=cmd_verify)
+
+    c = sub.add_parser("codegen", help="regenerate the generated kernels from the symbolic core")
+    c.add_argument(
+        "--check",
+        action="store_true",
+        help="exit 1 if the committed generated code is stale; write nothing",
+    )
+    c.set_defaults(func=cmd_codegen)
+
+    d = sub.add_parser("derive", help="print a scene's reduced system as derived")
+    d.add_argument("scene", help="scene name (slope)")
+    d.add_argument("--json", action="store_true", help="one JSON object, sympy-parsable strings")
+    d.add_argument("--latex", action="store_true", help="LaTeX instead of plain text")
+    d.set_defaults(func=cmd_derive)
+
+    sl = sub.add_parser("slope", help="integrate one slope-flow case (section IV)")
+    sl.add_argument("--h", type=float, required=True, help="H / l0")
+    sl.add_argument("--forcing", type=float, required=True, help="rho G_x H / S")
+    sl.add_argument("--yield", dest="yield_", type=float, required=True, help="sigma_Y / S")
+    sl.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
+    sl.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
+    sl.add_argument("--cells", type=int, default=200, help="cells across the layer")
+    sl.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
+    sl.add_argument("--json", action="store_true", help="print one JSON object")
+    sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
+    sl.set_defaults(func=cmd_slope)
     return parser
 
 

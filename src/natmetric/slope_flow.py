@@ -112,7 +112,28 @@ def _flag(name: str) -> str:
 def _kernel():
     from natmetric.generated import slope_kernel as k
 
-    return k, make_integrator(k.rates_into, k.wave_speed)
+    integrate = make_integrator(k.rates_into, k.wave_speed)
+    # compile once on a tiny problem so that wall_seconds measures integration only
+    integrate(
+        np.zeros((3, 9)),
+        0.1,
+        0.05,
+        2,
+        np.zeros(2),
+        np.zeros(2),
+        1,
+        2,
+        0.0,
+        1,
+        0.0,
+        1,
+        0,
+        np.zeros(3),
+        np.zeros(0, dtype=np.int64),
+        np.zeros((0, 3, 9)),
+        RUNAWAY_LIMIT,
+    )
+    return k, integrate
 
 
 @dataclass

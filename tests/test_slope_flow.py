@@ -1,0 +1,179 @@
+"""The slope flow of section IV against the paper's numbers (Fig. E, Fig. A1, Fig. A2)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from natmetric import NatmetricInputError
+from natmetric.cli import main
+from natmetric.slope_flow import SlopeCase, run_slope, steady_prediction
+
+
+@pytest.fixture(scope="module")
+def fig_e():
+    return run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200))
+
+
+def test_fig_e_yield_height_analytic_is_2_58_and_measured_a_little_below(fig_e):
+    assert round(fig_e.yield_height_steady, 2) == 2.58
+    gap = fig_e.yield_height_steady - fig_e.yield_height
+    assert 0 < gap < 0.15  # the band just below zeta_Y freezes before it reaches (z3)
+
+
+def test_fig_e_steady_alpha_within_1_percent_of_z4_and_residual_positive(fig_e):
+    z4 = -0.5 * math.log(1 - 0.6**2)
+    assert fig_e.forced_steady
+    assert abs(fig_e.alpha_max_forced / z4 - 1) < 0.01
+    assert fig_e.alpha_max_residual > 0 and fig_e.residual_steady
+    assert fig_e.regime == "steady-yield" and fig_e.status == "ok"
+
+
+def test_resolution_convergence(fig_e):
+    coarse = run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, cells=100))
+    assert abs(coarse.alpha_max_forced / fig_e.alpha_max_forced - 1) < 1e-3
+    assert abs(coarse.alpha_max_residual / fig_e.alpha_max_residual - 1) < 0.01
+
+
+@pytest.mark.parametrize("x", [0.2, 0.4, 0.48])
+def test_alpha_stays_exactly_zero_below_half_the_yield_stress(x):
+    r = run_slope(SlopeCase(h=3, forcing=x * 0.3, yield_=0.3, t_star=50, t_end=100))
+    assert np.all(r.alpha_max == 0.0)
+    assert r.regime == "elastic"
+
+
+def test_alpha_is_created_above_half_the_yield_stress():
+    r = run_slope(SlopeCase(h=3, forcing=0.7 * 0.3, yield_=0.3, t_star=50, t_end=100))
+    assert r.alpha_max.max() > 0 and r.regime == "unsteady"
+
+
+@pytest.mark.parametrize(
+    ("h", "forcing", "yield_"),
+    [(0.2, 0.5, 0.3), (0.5, 0.4, 0.2), (1.0, 0.1, 0.05), (2.0, 0.7, 0.3)],
+)
+def test_fig_a1_box_steady_alpha_follows_z4(h, forcing, yield_):
+    # cases of the Fig. A1 box that are steady by T*/2..3T*/4 at T* = 100 (thick layers,
+    # h >~ 6, need longer: their viscous time h^2 tau0 exceeds T*/2)
+    r = run_slope(SlopeCase(h=h, forcing=forcing, yield_=yield_, t_star=100, t_end=120))
+    _, z4 = steady_prediction(r.case)
+    assert r.forced_steady
+    assert abs(r.alpha_max_forced / z4 - 1) < 0.01
+
+
+@pytest.mark.parametrize("x", [1.1, 1.2, 1.3])
+def test_fig_a2_residual_follows_the_fit_r(x):
+    y = 0.2
+    r = run_slope(SlopeCase(h=4, forcing=x * y, yield_=y, t_star=100, t_end=200))
+    assert r.residual_steady
+    assert abs(r.alpha_max_residual / y**2 - (0.75 * x - 0.2)) < 0.04
+
+
+def test_runaway_regime_reports_cleanly_without_nan(capsys):
+    assert (
+        main(
+            [
+                "slope",
+                "--h",
+                "2",
+                "--forcing",
+                "1.2",
+                "--yield",
+                "0.3",
+                "--t-star",
+                "20",
+                "--t-end",
+                "30",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    out = capsys.readouterr().out.strip().splitlines()
+    assert len(out) == 1
+    data = json.loads(out[0])
+    assert data["regime"] == "runaway" and "NaN" not in out[0]
+
+
+def test_cli_json_has_the_documented_fields(capsys):
+    assert (
+        main(
+            [
+                "slope",
+                "--h",
+                "1",
+                "--forcing",
+                "0.5",
+                "--yield",
+                "0.3",
+                "--t-star",
+                "20",
+                "--t-end",
+                "40",
+                "--cells",
+                "50",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    data = json.loads(capsys.readouterr().out)
+    for key in (
+        "alpha_max_forced",
+        "forced_steady",
+        "alpha_max_residual",
+        "residual_steady",
+        "yield_height",
+        "yield_height_steady",
+        "regime",
+        "cells",
+        "dt",
+        "steps",
+        "wall_seconds",
+    ):
+        assert key in data, key
+    assert data["cells"] == 50
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"h": 0}, "--h"),
+        ({"h": -1}, "--h"),
+        ({"forcing": -0.1}, "--forcing"),
+        ({"yield_": -0.1}, "--yield"),
+        ({"yield_": 1.0}, "sigma_Y < S"),
+        ({"t_star": 300}, "--t-star"),
+        ({"cells": 3}, "--cells"),
+        ({"cfl": 1.2}, "stability"),
+        ({"h": float("inf")}, "finite"),
+        ({"forcing": float("nan")}, "finite"),
+    ],
+)
+def test_bad_input_names_the_parameter_and_its_range(kwargs, match):
+    base = {"h": 5, "forcing": 0.6, "yield_": 0.3}
+    with pytest.raises(NatmetricInputError, match=match):
+        SlopeCase(**{**base, **kwargs})
+
+
+def test_bad_cli_input_exits_2(capsys):
+    assert main(["slope", "--h", "5", "--forcing", "0.6", "--yield", "1.5"]) == 2
+    assert "--yield" in capsys.readouterr().err
+
+
+def test_dimensional_input_is_converted_at_the_edge():
+    # S = 100 Pa, eta_p = 10 Pa s, rho = 1000 kg/m^3: tau0 = 0.1 s, l0 = 10/sqrt(1e5) m
+    c = SlopeCase.from_dimensional(
+        H=5 * 10 / math.sqrt(1e5),
+        S=100,
+        rho=1000,
+        eta_p=10,
+        sigma_Y=30,
+        G_x=0.6 * 100 / (1000 * 5 * 10 / math.sqrt(1e5)),
+        T_star=10,
+        T_end=20,
+    )
+    assert math.isclose(c.h, 5) and math.isclose(c.forcing, 0.6)
+    assert math.isclose(c.yield_, 0.3) and math.isclose(c.t_star, 100)
+    with pytest.raises(NatmetricInputError, match="eta_p"):
+        SlopeCase.from_dimensional(H=1, S=1, rho=1, eta_p=0, sigma_Y=0, G_x=0, T_star=1, T_end=2)
