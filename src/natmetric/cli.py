@@ -23,6 +23,7 @@ import sys
 import time
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
 
@@ -192,6 +193,34 @@ def cmd_slope(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from natmetric.sweep import load_cases, run_sweep, text_progress
+
+    cases = load_cases(args.source)  # validates every case before anything runs
+    n = run_sweep(
+        cases,
+        Path(args.out),
+        jobs=args.jobs,
+        resume=args.resume,
+        progress=None if args.quiet else text_progress,
+    )
+    print(f"{n} case(s) written to {args.out} ({len(cases) - n} already there)")
+    return 0
+
+
+def cmd_paper(args: argparse.Namespace) -> int:
+    from natmetric.paper import reproduce
+
+    _require_matplotlib()
+    report = reproduce(Path(args.out), quick=args.quick, jobs=args.jobs)
+    for fig, numbers in report.items():
+        print(f"\n{fig}:")
+        for k, v in numbers.items():
+            print(f"  {k}: {v:.4f}" if isinstance(v, float) else f"  {k}: {v}")
+    print(f"\nfigures and CSV files in {args.out}")
+    return 0
+
+
 def _require_matplotlib() -> None:
     try:
         import matplotlib  # noqa: F401
@@ -237,11 +266,34 @@ def build_parser() -> argparse.ArgumentParser:
     sl.add_argument("--yield", dest="yield_", type=float, required=True, help="sigma_Y / S")
     sl.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
     sl.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
-    sl.add_argument("--cells", type=int, default=200, help="cells across the layer")
+    sl.add_argument(
+        "--cells",
+        type=int,
+        default=None,
+        help="cells across the layer (default: dz ~ 0.025 l0, 50 to 200 cells)",
+    )
     sl.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
     sl.add_argument("--json", action="store_true", help="print one JSON object")
     sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
     sl.set_defaults(func=cmd_slope)
+
+    sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
+    sw.add_argument(
+        "source",
+        help="a .csv or .toml file, or a preset: paper, paper-a1, "
+        "paper-a2 (add -quick for a small version)",
+    )
+    sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
+    sw.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
+    sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.set_defaults(func=cmd_sweep)
+
+    pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
+    pa.add_argument("--out", required=True, help="output folder")
+    pa.add_argument("--quick", action="store_true", help="a small sweep for a first look")
+    pa.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    pa.set_defaults(func=cmd_paper)
     return parser
 
 

@@ -44,3 +44,66 @@ def slope_panels(result, path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _markers(ax, rows, x_of, y_of, cmap_name="viridis"):
+    import matplotlib.pyplot as plt
+
+    cmap = plt.get_cmap(cmap_name)
+    for r in rows:
+        color = cmap((r["yield"] - 0.05) / 0.25)
+        marker = "o" if r["t_star"] <= 100 else "^"
+        ax.scatter(
+            x_of(r),
+            y_of(r),
+            s=12 + 80 * r["yield"],
+            marker=marker,
+            facecolors="none",
+            edgecolors=[color],
+            linewidths=0.8,
+        )
+
+
+def fig_a1(rows: list[dict], path: str) -> None:
+    """Steady max alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    q = np.linspace(0, 0.75, 200)
+    ax.plot(q, -0.5 * np.log(1 - q**2), "k-", lw=1, label="(z4)")
+    _markers(ax, rows, lambda r: r["forcing"], lambda r: r["alpha_max_forced"])
+    ax.set_xlabel(r"$\rho G_x H / S$")
+    ax.set_ylabel(r"steady $\max_\zeta \alpha$")
+    ax.set_title("circles T* = 100, triangles T* = 200; size/colour: sigma_Y/S", fontsize=8)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_a2(rows: list[dict], path: str) -> None:
+    """Residual max alpha (S/sigma_Y)^2 against rho G_x H / sigma_Y, with the fit (*r)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    _markers(
+        ax,
+        rows,
+        lambda r: r["forcing"] / r["yield"],
+        lambda r: r["alpha_max_residual"] / r["yield"] ** 2,
+    )
+    x = np.linspace(1.0, 1.3, 50)
+    ax.plot(x, 0.75 * x - 0.2, "k--", lw=1, label="(*r): 0.75 x - 0.2")
+    ax.axvline(1.0, color="0.6", lw=0.6)
+    ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
+    ax.set_ylabel(r"residual $\max_\zeta \alpha \; (S/\sigma_Y)^2$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -24,8 +24,9 @@ from natmetric.solver import CFL_LIMIT, OK, STATUS, make_integrator
 #: Default Courant number: below the scheme's limit of 1 with a margin for the
 #: boundary closure and for alpha < 0 (wave speed e^{-alpha/2} > 1).
 DEFAULT_CFL = 0.8
-DEFAULT_CELLS = 200
 MIN_CELLS = 8
+#: Default resolution: dz close to 0.025 l0, between 50 and 200 cells.
+TARGET_DZ, MIN_DEFAULT_CELLS, MAX_DEFAULT_CELLS = 0.025, 50, 200
 #: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
 STEADY_TOLERANCE = 0.02
 #: A field beyond this magnitude is reported as runaway, not integrated further.
@@ -42,10 +43,13 @@ class SlopeCase:
     yield_: float
     t_star: float = 100.0
     t_end: float = 200.0
-    cells: int = DEFAULT_CELLS
+    cells: int | None = None  # None: the default resolution (TARGET_DZ, clamped)
     cfl: float = DEFAULT_CFL
 
     def __post_init__(self) -> None:
+        if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
+            n = min(MAX_DEFAULT_CELLS, max(MIN_DEFAULT_CELLS, math.ceil(self.h / TARGET_DZ)))
+            object.__setattr__(self, "cells", n)
         for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl"):
             v = getattr(self, name)
             if not isinstance(v, int | float) or not math.isfinite(v):

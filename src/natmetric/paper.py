@@ -1,0 +1,125 @@
+"""`natmetric paper`: reproduce Fig. E, Fig. A1 and Fig. A2 and compare with the paper's numbers.
+
+Writes into the output folder: fig_e.png / fig_e.csv (profiles of alpha, sigma~,
+U at several times), sweep.csv (every case of the preset, resumable),
+fig_a1.png / fig_a1.csv and fig_a2.png / fig_a2.csv, and prints the
+comparison with section IV E.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+from natmetric.slope_flow import SlopeCase, run_slope
+from natmetric.sweep import preset, run_sweep, text_progress
+
+FIG_E = SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
+FIG_E_TIMES = (5.0, 10.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0)
+
+
+def _read(path: Path) -> list[dict]:
+    rows = []
+    with open(path, newline="") as fh:
+        for row in csv.DictReader(fh):
+            out = {}
+            for k, v in row.items():
+                if v in ("", "None"):
+                    out[k] = None
+                elif v in ("True", "False"):
+                    out[k] = v == "True"
+                else:
+                    try:
+                        out[k] = float(v)
+                    except ValueError:
+                        out[k] = v
+            rows.append(out)
+    return rows
+
+
+def _write(path: Path, rows: list[dict], columns: list[str]) -> None:
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
+    """Run everything; return the comparison numbers (also printed by the CLI)."""
+    from natmetric.figures import fig_a1, fig_a2, slope_panels
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    report: dict = {}
+
+    e = run_slope(FIG_E, snapshot_times=FIG_E_TIMES)
+    slope_panels(e, str(out / "fig_e.png"))
+    with open(out / "fig_e.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["t", "zeta", "alpha", "sigma", "U"])
+        for k, t in enumerate(e.snapshot_times):
+            for j, z in enumerate(e.zeta):
+                w.writerow([t, z, *e.snapshots[k][:, j]])
+    z4 = -0.5 * math.log(1 - FIG_E.forcing**2)
+    report["fig_e"] = {
+        "zeta_Y analytic (paper 2.58)": e.yield_height_steady,
+        "zeta_Y measured": e.yield_height,
+        "steady max alpha": e.alpha_max_forced,
+        "(z4)": z4,
+        "relative deviation from (z4)": e.alpha_max_forced / z4 - 1,
+        "residual max alpha (paper: > 0)": e.alpha_max_residual,
+    }
+
+    sweep_csv = out / "sweep.csv"
+    cases = preset("paper-quick" if quick else "paper")
+    run_sweep(cases, sweep_csv, jobs=jobs, resume=True, progress=text_progress)
+    rows = [r for r in _read(sweep_csv) if r["status"] == "ok"]
+
+    a1 = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and r["forced_steady"]]
+    a1_unsteady = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and not r["forced_steady"]]
+    for r in a1:
+        r["z4"] = -0.5 * math.log(1 - r["forcing"] ** 2)
+        r["deviation"] = r["alpha_max_forced"] / r["z4"] - 1
+    _write(
+        out / "fig_a1.csv",
+        a1,
+        ["h", "forcing", "yield", "t_star", "alpha_max_forced", "z4", "deviation"],
+    )
+    fig_a1(a1, str(out / "fig_a1.png"))
+    worst = max(a1, key=lambda r: abs(r["deviation"]), default=None)
+    report["fig_a1"] = {
+        "steady cases": len(a1),
+        "not steady in T*/2..3T*/4 (left out, as in the paper)": len(a1_unsteady),
+        "within 1% of (z4)": sum(abs(r["deviation"]) < 0.01 for r in a1),
+        "worst deviation": worst and worst["deviation"],
+        "worst case (h, forcing, yield, T*)": worst
+        and (worst["h"], worst["forcing"], worst["yield"], worst["t_star"]),
+    }
+
+    a2 = [
+        r
+        for r in rows
+        if r["forcing"] > r["yield"] / 2
+        and r["residual_steady"]
+        and r["alpha_max_residual"] is not None
+    ]
+    for r in a2:
+        r["x"] = r["forcing"] / r["yield"]
+        r["scaled"] = r["alpha_max_residual"] / r["yield"] ** 2
+        r["fit"] = 0.75 * r["x"] - 0.2
+    _write(out / "fig_a2.csv", a2, ["h", "forcing", "yield", "t_star", "x", "scaled", "fit"])
+    fig_a2(a2, str(out / "fig_a2.png"))
+    core = [r for r in a2 if 1.1 - 1e-9 <= r["x"] <= 1.3 + 1e-9]
+    near = [r for r in a2 if 1.0 < r["x"] < 1.1 - 1e-9]
+    report["fig_a2"] = {
+        "cases with 1.1 <= x <= 1.3": len(core),
+        "max |deviation from (*r)| there (issue bound 0.04)": max(
+            (abs(r["scaled"] - r["fit"]) for r in core), default=None
+        ),
+        "cases with 1 < x < 1.1": len(near),
+        "max |deviation| for 1 < x < 1.1 (a rough guide in the paper)": max(
+            (abs(r["scaled"] - r["fit"]) for r in near), default=None
+        ),
+    }
+    return report

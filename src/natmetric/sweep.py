@@ -1,0 +1,211 @@
+"""Sweeps of slope-flow cases: inputs from CSV, a TOML grid or a preset; results to CSV.
+
+Cases run over a process pool (``jobs``, default all local cores).  Each
+finished case is appended to the output CSV and flushed at once, so an
+interrupted sweep keeps what it finished and ``resume=True`` skips the cases
+already in the file.  Bad input (a malformed CSV line, an unknown column, a
+value out of range) is reported with its line before anything runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import os
+import sys
+import tomllib
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from natmetric.errors import NatmetricInputError
+from natmetric.slope_flow import SlopeCase, run_slope
+
+INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl")
+REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
+RESULT_COLUMNS = (
+    "status",
+    "regime",
+    "alpha_max_forced",
+    "forced_steady",
+    "alpha_max_residual",
+    "residual_steady",
+    "yield_height",
+    "yield_height_steady",
+    "alpha_max_steady",
+    "dt",
+    "steps",
+    "wall_seconds",
+)
+COLUMNS = INPUT_COLUMNS + RESULT_COLUMNS
+
+
+def _case(values: dict[str, str | float], where: str) -> SlopeCase:
+    unknown = set(values) - set(INPUT_COLUMNS)
+    if unknown:
+        raise NatmetricInputError(
+            f"{where}: unknown column(s) {sorted(unknown)}; valid: {', '.join(INPUT_COLUMNS)}"
+        )
+    missing = [c for c in REQUIRED if values.get(c) in (None, "")]
+    if missing:
+        raise NatmetricInputError(f"{where}: missing value(s) for {', '.join(missing)}")
+    try:
+        kw = {
+            ("yield_" if k == "yield" else k): (int(float(v)) if k == "cells" else float(v))
+            for k, v in values.items()
+            if v not in (None, "")
+        }
+    except ValueError as exc:
+        raise NatmetricInputError(f"{where}: not a number ({exc})") from None
+    try:
+        return SlopeCase(**kw)
+    except NatmetricInputError as exc:
+        raise NatmetricInputError(f"{where}: {exc}") from None
+
+
+def cases_from_csv(path: Path) -> list[SlopeCase]:
+    with open(path, newline="") as fh:
+        reader = csv.DictReader(fh)
+        if reader.fieldnames is None:
+            raise NatmetricInputError(f"{path}: empty file, expected a header line")
+        out = []
+        for row in reader:
+            where = f"{path}, line {reader.line_num}"
+            if None in row:
+                raise NatmetricInputError(f"{where}: more values than columns")
+            out.append(_case(row, where))
+    if not out:
+        raise NatmetricInputError(f"{path}: no cases")
+    return out
+
+
+def cases_from_toml(path: Path) -> list[SlopeCase]:
+    """A grid: [grid] with a list (or a single value) per column; the cartesian product."""
+    try:
+        data = tomllib.loads(Path(path).read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise NatmetricInputError(f"{path}: {exc}") from None
+    grid = data.get("grid")
+    if not isinstance(grid, dict):
+        raise NatmetricInputError(f"{path}: expected a [grid] table")
+    keys = list(grid)
+    axes = [v if isinstance(v, list) else [v] for v in grid.values()]
+    return [
+        _case(dict(zip(keys, combo, strict=True)), f"{path}, grid point {k + 1}")
+        for k, combo in enumerate(itertools.product(*axes))
+    ]
+
+
+def preset(name: str) -> list[SlopeCase]:
+    """`paper` (Fig. A1 and A2 together), `paper-a1`, `paper-a2`, and `quick` variants."""
+    quick = name.endswith("-quick")
+    base = name.removesuffix("-quick")
+    if base not in ("paper", "paper-a1", "paper-a2"):
+        raise NatmetricInputError(
+            f"unknown preset {name!r}; valid: paper, paper-a1, paper-a2 (each with -quick)"
+        )
+    yields = (0.05, 0.1, 0.2, 0.3) if not quick else (0.1, 0.3)
+    hs = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0) if not quick else (1.0, 4.0)
+    t_stars = (100.0, 200.0) if not quick else (100.0,)
+    ratios_a1 = (1.1, 1.3, 1.6, 2.0, 2.4, 3.0, 4.0, 6.0, 10.0, 14.0)
+    ratios_a2 = (0.6, 0.8, 1.02, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3)
+    if quick:
+        ratios_a1, ratios_a2 = (1.3, 2.0, 4.0), (0.8, 1.1, 1.2, 1.3)
+    ratios = {
+        "paper": sorted(set(ratios_a1) | set(ratios_a2)),
+        "paper-a1": ratios_a1,
+        "paper-a2": ratios_a2,
+    }[base]
+    cases = []
+    for y, x, h, ts in itertools.product(yields, ratios, hs, t_stars):
+        forcing = x * y
+        if forcing >= 0.72 and x not in ratios_a2:
+            continue
+        if forcing >= 1:
+            continue
+        cases.append(SlopeCase(h=h, forcing=round(forcing, 6), yield_=y, t_star=ts, t_end=2 * ts))
+    return cases
+
+
+def load_cases(source: str) -> list[SlopeCase]:
+    p = Path(source)
+    if p.suffix == ".csv":
+        return cases_from_csv(p)
+    if p.suffix == ".toml":
+        return cases_from_toml(p)
+    if p.exists():
+        raise NatmetricInputError(f"{p}: expected a .csv or .toml file")
+    return preset(source)
+
+
+def _key(values: Iterable) -> tuple[float, ...]:
+    return tuple(round(float(v), 9) for v in values)
+
+
+def case_key(c: SlopeCase) -> tuple[float, ...]:
+    return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl))
+
+
+def _row(c: SlopeCase) -> dict:
+    s = run_slope(c).summary()
+    row = {
+        "h": c.h,
+        "forcing": c.forcing,
+        "yield": c.yield_,
+        "t_star": c.t_star,
+        "t_end": c.t_end,
+        "cells": c.cells,
+        "cfl": c.cfl,
+    }
+    row.update({k: s[k] for k in RESULT_COLUMNS})
+    return row
+
+
+def run_sweep(
+    cases: list[SlopeCase],
+    out: Path,
+    jobs: int | None = None,
+    resume: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+) -> int:
+    """Run ``cases``, appending one CSV row per finished case to ``out``; return rows written."""
+    jobs = jobs or os.cpu_count() or 1
+    if jobs < 1:
+        raise NatmetricInputError(f"--jobs must be >= 1, got {jobs}")
+    out = Path(out)
+    done: set[tuple[float, ...]] = set()
+    if resume and out.exists():
+        with open(out, newline="") as fh:
+            for row in csv.DictReader(fh):
+                done.add(_key(row[c] for c in INPUT_COLUMNS))
+    elif out.exists() and not resume:
+        out.unlink()
+    todo = [c for c in cases if case_key(c) not in done]
+    new_file = not out.exists()
+    written = 0
+    with open(out, "a", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+        if new_file:
+            writer.writeheader()
+            fh.flush()
+        if progress:
+            progress(0, len(todo))
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = [pool.submit(_row, c) for c in todo]
+            for fut in as_completed(futures):
+                writer.writerow(fut.result())
+                fh.flush()
+                written += 1
+                if progress:
+                    progress(written, len(todo))
+    return written
+
+
+def text_progress(k: int, n: int) -> None:
+    """A one-line progress bar on stderr."""
+    width = 30
+    filled = width * k // max(1, n)
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {k}/{n}")
+    if k == n:
+        sys.stderr.write("\n")
+    sys.stderr.flush()

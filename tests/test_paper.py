@@ -1,0 +1,20 @@
+"""`natmetric paper --quick`: the figures and CSV files are made and the comparison printed."""
+
+from natmetric.cli import main
+
+
+def test_paper_quick_writes_figures_and_reports(tmp_path, capsys):
+    assert main(["paper", "--out", str(tmp_path), "--quick", "--jobs", "2"]) == 0
+    for name in (
+        "fig_e.png",
+        "fig_e.csv",
+        "fig_a1.png",
+        "fig_a1.csv",
+        "fig_a2.png",
+        "fig_a2.csv",
+        "sweep.csv",
+    ):
+        assert (tmp_path / name).stat().st_size > 0, name
+    out = capsys.readouterr().out
+    assert "zeta_Y analytic (paper 2.58): 2.58" in out
+    assert "max |deviation from (*r)| there" in out
