@@ -101,6 +101,8 @@ def fig_a2(rows: list[dict], path: str) -> None:
     x = np.linspace(1.0, 1.3, 50)
     ax.plot(x, 0.75 * x - 0.2, "k--", lw=1, label="(*r): 0.75 x - 0.2")
     ax.axvline(1.0, color="0.6", lw=0.6)
+    ax.set_xlim(0.4, 3.2)  # the fitted range and around it; larger x are in the CSV
+    ax.set_ylim(0, None)
     ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
     ax.set_ylabel(r"residual $\max_\zeta \alpha \; (S/\sigma_Y)^2$")
     ax.legend(fontsize=8)
