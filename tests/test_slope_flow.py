@@ -177,3 +177,13 @@ def test_dimensional_input_is_converted_at_the_edge():
     assert math.isclose(c.yield_, 0.3) and math.isclose(c.t_star, 100)
     with pytest.raises(NatmetricInputError, match="eta_p"):
         SlopeCase.from_dimensional(H=1, S=1, rho=1, eta_p=0, sigma_Y=0, G_x=0, T_star=1, T_end=2)
+
+
+def test_energy_budget_closes_at_second_order(fig_e):
+    """Gravitational work = dissipation (derived from (d7)) + kinetic + elastic energy."""
+    coarse = run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, cells=100))
+    fine, crude = fig_e.energy, coarse.energy
+    assert fine["work"] > 0 and fine["dissipation"] > 0 and fine["elastic"] > 0
+    assert abs(fine["balance_residual"]) < 1e-4 * fine["work"]
+    ratio = crude["balance_residual"] / fine["balance_residual"]
+    assert 3 < ratio < 5.5  # halving dz quarters the residual: second-order

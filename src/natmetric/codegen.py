@@ -142,6 +142,25 @@ def render(spec: KernelSpec) -> str:
     ]
     speed = characteristic_speed(spec)
     lines += [*_needed(spec, speed, py), f"    return {py.doprint(speed)}"]
+    lines += [
+        "",
+        "",
+        f"BUDGET = {tuple(n for n, _, _ in spec.budget)!r}",
+        f"BUDGET_KINDS = {tuple(k for _, _, k in spec.budget)!r}",
+        "",
+        "",
+        "@njit",
+        "def budget_into(q, p, out):",
+        '    """Energy densities at a node, in the order of BUDGET."""',
+    ]
+    if spec.budget:
+        combined = sp.Add(*[sp.Symbol(f"_b{k}") * e for k, (_, e, _) in enumerate(spec.budget)])
+        lines += _needed(
+            spec, combined.subs({sp.Symbol(f"_b{k}"): 1 for k in range(len(spec.budget))}), py
+        )
+    lines += [f"    out[{k}] = {py.doprint(e)}" for k, (_, e, _) in enumerate(spec.budget)]
+    if not spec.budget:
+        lines += ["    return"]
     fargs = ", ".join([*spec.fields, *spec.params])
     lines += [
         "",

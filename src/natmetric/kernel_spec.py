@@ -30,6 +30,9 @@ class KernelSpec:
     rates: tuple[sp.Expr, ...]
     doc: str = ""
     notes: tuple[str, ...] = field(default=())
+    #: energy densities (name, expression in fields/aux/params, "rate" or "state"):
+    #: "rate" densities are integrated over depth and time, "state" over depth.
+    budget: tuple[tuple[str, sp.Expr, str], ...] = ()
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -46,6 +49,9 @@ class KernelSpec:
             h.update(name.encode())
             h.update(sp.srepr(expr).encode())
         for expr in self.rates:
+            h.update(sp.srepr(expr).encode())
+        for name, expr, kind in self.budget:
+            h.update(f"{name}:{kind}".encode())
             h.update(sp.srepr(expr).encode())
         return h.hexdigest()
 

@@ -114,11 +114,15 @@ def _flag(name: str) -> str:
 
 @cache
 def _kernel():
+    """The generated slope kernel and its compiled integrator (compiled here, once)."""
     from natmetric.generated import slope_kernel as k
 
-    integrate = make_integrator(k.rates_into, k.wave_speed)
-    # compile once on a tiny problem so that wall_seconds measures integration only
-    integrate(
+    integrate = make_integrator(k.rates_into, k.wave_speed, k.budget_into)
+    kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
+    # a tiny run compiles everything, so that wall_seconds measures integration only
+    _call(
+        integrate,
+        kinds,
         np.zeros((3, 9)),
         0.1,
         0.05,
@@ -126,18 +130,54 @@ def _kernel():
         np.zeros(2),
         np.zeros(2),
         1,
+        1,
+        np.zeros(3),
+        np.zeros(0, dtype=np.int64),
+        np.zeros((0, 3, 9)),
+    )
+    return k, integrate, kinds
+
+
+def _call(
+    integrate,
+    kinds,
+    q,
+    dz,
+    dt,
+    n_steps,
+    p_on,
+    p_off,
+    step_off,
+    sample_every,
+    history,
+    snap_steps,
+    snaps,
+):
+    """One integration with the slope's boundary conditions: U = 0 at the wall (BC1,
+    field 2 at node 0) and sigma~ = 0 at the free surface (BC2, field 1 at node N)."""
+    budget = np.zeros(len(kinds))
+    status, done = integrate(
+        q,
+        dz,
+        dt,
+        n_steps,
+        p_on,
+        p_off,
+        step_off,
         2,
         0.0,
         1,
         0.0,
-        1,
+        sample_every,
         0,
-        np.zeros(3),
-        np.zeros(0, dtype=np.int64),
-        np.zeros((0, 3, 9)),
+        history,
+        snap_steps,
+        snaps,
         RUNAWAY_LIMIT,
+        kinds,
+        budget,
     )
-    return k, integrate
+    return status, done, budget
 
 
 @dataclass
@@ -164,6 +204,10 @@ class SlopeResult:
     zeta: np.ndarray = field(repr=False)
     snapshot_times: np.ndarray = field(repr=False)
     snapshots: np.ndarray = field(repr=False)  # [k, field, node]
+    #: per unit streamwise length, units S l0^2: work by gravity, dissipated by the
+    #: relaxation (both integrated to t_end), kinetic and elastic at t_end, and
+    #: work - dissipation - kinetic - elastic (zero for an exact integration)
+    energy: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
         """The JSON fields of `natmetric slope --json`."""
@@ -184,6 +228,7 @@ class SlopeResult:
         )
         out = {"case": {k.rstrip("_"): v for k, v in asdict(self.case).items()}}
         out.update({k: _finite(getattr(self, k)) for k in keys})
+        out["energy"] = {k: _finite(v) for k, v in self.energy.items()}
         return out
 
 
@@ -239,7 +284,7 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
 
 def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
     """Integrate one case and compute its observables."""
-    k, integrate = _kernel()
+    k, integrate, kinds = _kernel()
     n = case.cells
     dz = case.h / n
     dt = case.cfl * dz  # the wave speed is e^{-alpha/2} = 1 at alpha = 0
@@ -256,7 +301,9 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
     t0 = time.perf_counter()
-    status, done = integrate(
+    status, done, budget = _call(
+        integrate,
+        kinds,
         q,
         dz,
         dt,
@@ -264,16 +311,10 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         p_on,
         p_off,
         step_off,
-        2,
-        0.0,
-        1,
-        0.0,
         sample_every,
-        0,
         history,
         snap_steps,
         snaps,
-        RUNAWAY_LIMIT,
     )
     wall = time.perf_counter() - t0
     times = np.arange(history.size) * sample_every * dt
@@ -293,6 +334,10 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         frozen = np.nonzero(nu == 0)[0]
         if (nu > 0).any() and frozen.size:
             y_height = float(zeta[frozen[0]])
+    energy = dict(zip(k.BUDGET, (float(b) for b in budget), strict=True)) if ok else {}
+    if energy:
+        stored = energy["kinetic"] + energy["elastic"]
+        energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
     zY, amax_steady = steady_prediction(case)
     regime = regime_of(case.forcing, case.yield_) if ok else "runaway"
     return SlopeResult(
@@ -316,4 +361,5 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         zeta=zeta,
         snapshot_times=np.array(wanted),
         snapshots=snaps,
+        energy=energy,
     )

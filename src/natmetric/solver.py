@@ -37,17 +37,32 @@ STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: 
 CFL_LIMIT = 1.0
 
 
-def make_integrator(rates_into, wave_speed):
+def make_integrator(rates_into, wave_speed, budget_into):
     """Compile an integrator for one generated kernel.
 
     ``wave_speed(q, p)`` is the largest characteristic speed at a node (for the
-    Courant check).  Returns ``integrate(q, dz, dt, n_steps, p_on, p_off,
-    step_off, lo_field, lo_value, hi_field, hi_value, sample_every, watch,
-    history, snap_steps, snaps, limit) -> (status, steps_done)``, which updates
-    ``q[field, node]`` in place, records max over nodes of field ``watch`` in
-    ``history`` every ``sample_every`` steps and copies q into ``snaps[k]`` at
-    step ``snap_steps[k]``.
+    Courant check); ``budget_into(q, p, out)`` gives energy densities at a
+    node.  Returns ``integrate(q, dz, dt, n_steps, p_on, p_off, step_off,
+    lo_field, lo_value, hi_field, hi_value, sample_every, watch, history,
+    snap_steps, snaps, limit, kinds, budget) -> (status, steps_done)``, which
+    updates ``q[field, node]`` in place, records max over nodes of field
+    ``watch`` in ``history`` every ``sample_every`` steps, copies q into
+    ``snaps[k]`` at step ``snap_steps[k]`` and fills ``budget``: the depth
+    integral (trapezoid) of each density, integrated in time (trapezoid) where
+    ``kinds`` is 1 ("rate") and taken at the last step where it is 0 ("state").
     """
+
+    @njit
+    def depth_integrals(q, p, dz, out, tmp):
+        nb = out.shape[0]
+        for b in range(nb):
+            out[b] = 0.0
+        nn = q.shape[1]
+        for j in range(nn):
+            budget_into(q[:, j], p, tmp)
+            w = 0.5 if j == 0 or j == nn - 1 else 1.0
+            for b in range(nb):
+                out[b] += w * dz * tmp[b]
 
     @njit
     def one_sided(q, j, side, dz, out):
@@ -121,8 +136,16 @@ def make_integrator(rates_into, wave_speed):
         snap_steps,
         snaps,
         limit,
+        kinds,
+        budget,
     ):
         nf, nn = q.shape
+        nb = budget.shape[0]
+        before = np.zeros(nb)
+        after = np.zeros(nb)
+        tmp = np.zeros(nb)
+        for b in range(nb):
+            budget[b] = 0.0
         half = np.zeros((nf, nn - 1))
         new = np.zeros((nf, nn))
         buf = np.zeros((4, nf))
@@ -146,7 +169,16 @@ def make_integrator(rates_into, wave_speed):
             if courant > CFL_LIMIT:
                 return CFL_EXCEEDED, n
             p = p_on if n < step_off else p_off
+            if nb:
+                depth_integrals(q, p, dz, before, tmp)
             step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf)
+            if nb:
+                depth_integrals(q, p, dz, after, tmp)
+                for b in range(nb):
+                    if kinds[b] == 1:
+                        budget[b] += 0.5 * dt * (before[b] + after[b])
+                    else:
+                        budget[b] = after[b]
             for f in range(nf):
                 for j in range(nn):
                     v = q[f, j]

@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.slope.kernel_spec (derived by the symbolic core).
-Symbolic input sha256: edb46d2065d6eb31b7a7e239615f0f48880dab275461246abcda470714810b52
+Symbolic input sha256: 3a11cf42323ab755995d4cf7058232c086e2caa602094f4369a36984e2a01f09
 Generator version: 1
 
 (eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)
@@ -20,7 +20,7 @@ from natmetric.jit import njit
 NAME = 'slope'
 FIELDS = ('alpha', 'sigma', 'U')
 PARAMS = ('body_force', 'yield_stress')
-SOURCE_SHA256 = 'edb46d2065d6eb31b7a7e239615f0f48880dab275461246abcda470714810b52'
+SOURCE_SHA256 = '3a11cf42323ab755995d4cf7058232c086e2caa602094f4369a36984e2a01f09'
 
 
 @njit
@@ -50,6 +50,27 @@ def wave_speed(q, p):
     alpha = q[0]
     em = math.expm1(alpha)
     return abs(math.sqrt(1/(em + 1)))
+
+
+BUDGET = ('work', 'dissipation', 'kinetic', 'elastic')
+BUDGET_KINDS = ('rate', 'rate', 'state', 'state')
+
+
+@njit
+def budget_into(q, p, out):
+    """Energy densities at a node, in the order of BUDGET."""
+    alpha = q[0]
+    sigma = q[1]
+    U = q[2]
+    body_force = p[0]
+    yield_stress = p[1]
+    em = math.expm1(alpha)
+    eps = em**2/(em + 1) + sigma**2*(em + 1)
+    nu = ((0) if (eps <= yield_stress**2) else (1 - yield_stress/math.sqrt(eps)))
+    out[0] = U*body_force
+    out[1] = (1/2)*eps*nu*(eps + 4)/(eps + 2)
+    out[2] = (1/2)*U**2
+    out[3] = (1/2)*eps
 
 
 def aux_numpy(alpha, sigma, U, body_force, yield_stress):

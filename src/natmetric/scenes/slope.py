@@ -87,6 +87,8 @@ class SlopeSystem:
     eps: sp.Expr
     nu_law: sp.Expr
     pressure_gradient: sp.Expr
+    dissipation: sp.Expr  # -(S/2) g_ij d_t g_nat^ij by relaxation: power lost per volume
+    energy: dict[str, sp.Expr]  # densities: kinetic, elastic (E of (e5)), work (rho G_x U)
 
 
 def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSystem:
@@ -98,7 +100,15 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
     p~ independent of xi (Appendix A); finally the change of variables
     beta = e^-alpha X' - sigma~, d_t X' = d_zeta U, which must eliminate X'.
     """
-    from natmetric.constitutive import Bingham, K_r3, elastic_stress_cartesian, strain_energy
+    from natmetric.constitutive import (
+        Bingham,
+        K_r3,
+        contract,
+        elastic_energy,
+        elastic_stress_cartesian,
+        relaxation_rate,
+        strain_energy,
+    )
     from natmetric.constitutive import stress as stress_d6
     from natmetric.momentum import momentum_residual, project_on_basis
     from natmetric.reduction import reduce_relaxation
@@ -143,7 +153,18 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
 
     eps = change(eps_X)
     rates = {alpha: change(d_alpha), sigma: change(d_sigma), U: change(d_U)}
-    return SlopeSystem(A, (alpha, sigma, U), rates, eps, plasticity(eps), dzp.subs(to_fields))
+    # E = S Eps / 2 changes at fixed g only through the relaxation (d7): that is the
+    # dissipation, -(S/2) g_ij d_t g_nat^ij (a scalar: X' must drop out).
+    relax = relaxation_rate(nat.inverse, g.inverse_metric, sy.nu, K)
+    dissipation = change(-elastic_energy(contract(g.metric, relax)))
+    energy = {
+        "kinetic": sy.rho * U**2 / 2,
+        "elastic": elastic_energy(eps),
+        "work": sy.rho * sy.G_x * U,
+    }
+    return SlopeSystem(
+        A, (alpha, sigma, U), rates, eps, plasticity(eps), dzp.subs(to_fields), dissipation, energy
+    )
 
 
 def kernel_spec() -> KernelSpec:
@@ -200,8 +221,27 @@ def kernel_spec() -> KernelSpec:
         "yield_stress = sigma_Y/S."
     )
     aux = (("em", expm1(a)), ("eps", eps_code), ("nu", nu_code))
+    diss = to_plain(system.dissipation).subs(sy.nu, nu_s)
+    sigma2 = (eps_s - (sp.exp(a) + sp.exp(-a) - 2)) * sp.exp(-a)  # sigma^2 from (Eps)
+    diss_code = checked_rewrite(
+        diss, sp.factor(sp.cancel(diss.subs(s**2, sigma2))), "dissipation", assume={eps_s: eps}
+    )
+    energy = {k: to_plain(v) for k, v in system.energy.items()}
+    elastic = checked_rewrite(energy["elastic"], eps_s / 2, "E", assume={eps_s: eps})
+    budget = (
+        ("work", energy["work"], "rate"),
+        ("dissipation", diss_code, "rate"),
+        ("kinetic", energy["kinetic"], "state"),
+        ("elastic", elastic, "state"),
+    )
     return KernelSpec(
-        "slope", ("alpha", "sigma", "U"), ("body_force", "yield_stress"), aux, tuple(rates), doc
+        "slope",
+        ("alpha", "sigma", "U"),
+        ("body_force", "yield_stress"),
+        aux,
+        tuple(rates),
+        doc,
+        budget=budget,
     )
 
 
