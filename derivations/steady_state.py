@@ -16,7 +16,7 @@ from natmetric import symbols as sy
 from natmetric.constitutive import elastic_stress_cartesian, strain_energy
 from natmetric.geometry import LagrangianMap, label_symbols
 from natmetric.natural_metric import paper_g1
-from natmetric.scenes.slope import derive_system
+from natmetric.scenes.slope import derive_system, steady_solution
 from natmetric.verification import Record, Topic
 
 topic = Topic("steady_state", "residual tension and the steady solution, section IV B-C")
@@ -133,6 +133,19 @@ def check_yield_height(rec: Record) -> None:
     zY = h * (1 - s_Y[0].subs(sy_, yield_) / forcing)  # (z1): sigma~ = forcing (1 - zeta/H)
     rec.note(f"Fig. E: zeta_Y = {float(zY):.4f} l0 (paper: 2.58 l0)")
     rec.expect_true(abs(float(zY) - 2.58) < 0.005, "zeta_Y rounds to the paper's 2.58")
+
+
+@topic.check("steady_solution", "the scene's steady_solution() (used in every report) is (z1)-(z4)")
+def check_scene_steady(rec: Record) -> None:
+    sol = steady_solution()
+    z, H, q, Y = sol.symbols
+    s = q * (H - z) / H
+    rec.expect(sol.sigma, s, "(z1) with rho G_x / S = forcing / H")
+    rec.expect(sol.alpha, -log(1 - s**2) / 2, "(z3)")
+    rec.expect(sol.alpha_max, -log(1 - q**2) / 2, "(z4)")
+    zY = float(sol.zeta_yield.subs({H: 5, q: sp.Rational(6, 10), Y: sp.Rational(3, 10)}))
+    rec.note(f"Fig. E from steady_solution(): zeta_Y = {zY:.4f}")
+    rec.expect_true(abs(zY - 2.58) < 0.005, "zeta_Y = 2.58 for Fig. E")
 
 
 if __name__ == "__main__":
