@@ -32,6 +32,22 @@ STEADY_TOLERANCE = 0.02
 #: A field beyond this magnitude is reported as runaway, not integrated further.
 RUNAWAY_LIMIT = 1e6
 SAMPLE_INTERVAL = 0.05  # tau0 between samples of max alpha
+#: The observables of `natmetric slope --json` (besides "case" and "energy").
+SUMMARY_FIELDS = (
+    "status",
+    "regime",
+    "alpha_max_forced",
+    "forced_steady",
+    "alpha_max_residual",
+    "residual_steady",
+    "yield_height",
+    "yield_height_steady",
+    "alpha_max_steady",
+    "cells",
+    "dt",
+    "steps",
+    "wall_seconds",
+)
 
 
 @dataclass(frozen=True)
@@ -211,21 +227,7 @@ class SlopeResult:
 
     def summary(self) -> dict:
         """The JSON fields of `natmetric slope --json`."""
-        keys = (
-            "status",
-            "regime",
-            "alpha_max_forced",
-            "forced_steady",
-            "alpha_max_residual",
-            "residual_steady",
-            "yield_height",
-            "yield_height_steady",
-            "alpha_max_steady",
-            "cells",
-            "dt",
-            "steps",
-            "wall_seconds",
-        )
+        keys = SUMMARY_FIELDS
         out = {"case": {k.rstrip("_"): v for k, v in asdict(self.case).items()}}
         out.update({k: _finite(getattr(self, k)) for k in keys})
         out["energy"] = {k: _finite(v) for k, v in self.energy.items()}

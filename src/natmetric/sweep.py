@@ -19,24 +19,11 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
-from natmetric.slope_flow import SlopeCase, run_slope
+from natmetric.slope_flow import SUMMARY_FIELDS, SlopeCase, run_slope
 
 INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl")
 REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
-RESULT_COLUMNS = (
-    "status",
-    "regime",
-    "alpha_max_forced",
-    "forced_steady",
-    "alpha_max_residual",
-    "residual_steady",
-    "yield_height",
-    "yield_height_steady",
-    "alpha_max_steady",
-    "dt",
-    "steps",
-    "wall_seconds",
-)
+RESULT_COLUMNS = tuple(k for k in SUMMARY_FIELDS if k != "cells")  # cells is an input
 COLUMNS = INPUT_COLUMNS + RESULT_COLUMNS
 
 
