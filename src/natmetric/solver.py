@@ -170,7 +170,11 @@ def make_integrator(rates_into, wave_speed, budget_into):
                 return CFL_EXCEEDED, n
             p = p_on if n < step_off else p_off
             if nb:
-                depth_integrals(q, p, dz, before, tmp)
+                if n == 0 or n == step_off:  # densities depend on p: recompute when it changes
+                    depth_integrals(q, p, dz, before, tmp)
+                else:  # otherwise the previous step's "after" is this step's "before"
+                    for b in range(nb):
+                        before[b] = after[b]
             step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf)
             if nb:
                 depth_integrals(q, p, dz, after, tmp)
