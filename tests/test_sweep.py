@@ -79,3 +79,12 @@ def test_sweep_cli_and_its_errors(tmp_path, capsys):
     assert main(["sweep", str(bad), "--out", str(tmp_path / "x.csv")]) == 2
     assert "line 2" in capsys.readouterr().err
     assert not (tmp_path / "x.csv").exists()  # nothing half-written
+
+
+def test_resume_refuses_a_file_with_other_columns(tmp_path):
+    out = tmp_path / "old.csv"
+    out.write_text("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10\n")
+    src = tmp_path / "c.csv"
+    src.write_text(SMALL)
+    with pytest.raises(NatmetricInputError, match="other columns"):
+        run_sweep(cases_from_csv(src), out, jobs=1, resume=True)

@@ -45,6 +45,10 @@ def _write(path: Path, rows: list[dict], columns: list[str]) -> None:
         w.writerows(rows)
 
 
+def _where(row: dict | None) -> tuple | None:
+    return row and (row["h"], row["forcing"], row["yield"], row["t_star"])
+
+
 def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     """Run everything; return the comparison numbers (also printed by the CLI)."""
     from natmetric.figures import fig_a1, fig_a2, slope_panels
@@ -81,20 +85,33 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     for r in a1:
         r["z4"] = -0.5 * math.log(1 - r["forcing"] ** 2)
         r["deviation"] = r["alpha_max_forced"] / r["z4"] - 1
-    _write(
-        out / "fig_a1.csv",
-        a1,
-        ["h", "forcing", "yield", "t_star", "alpha_max_forced", "z4", "deviation"],
-    )
+        r["wall_deviation"] = r["alpha_wall_forced"] / r["z4"] - 1
+    columns = [
+        "h",
+        "forcing",
+        "yield",
+        "t_star",
+        "alpha_max_forced",
+        "alpha_wall_forced",
+        "z4",
+        "deviation",
+        "wall_deviation",
+    ]
+    _write(out / "fig_a1.csv", a1, columns)
     fig_a1(a1, str(out / "fig_a1.png"))
     worst = max(a1, key=lambda r: abs(r["deviation"]), default=None)
+    worst_wall = max(a1, key=lambda r: abs(r["wall_deviation"]), default=None)
     report["fig_a1"] = {
         "steady cases": len(a1),
         "not steady in T*/2..3T*/4 (left out, as in the paper)": len(a1_unsteady),
         "within 1% of (z4)": sum(abs(r["deviation"]) < 0.01 for r in a1),
         "worst deviation": worst and worst["deviation"],
-        "worst case (h, forcing, yield, T*)": worst
-        and (worst["h"], worst["forcing"], worst["yield"], worst["t_star"]),
+        "worst case (h, forcing, yield, T*)": _where(worst),
+        "wall alpha within 1% of (z4) (the flowing solution's maximum)": sum(
+            abs(r["wall_deviation"]) < 0.01 for r in a1
+        ),
+        "worst wall deviation": worst_wall and worst_wall["wall_deviation"],
+        "worst wall case (h, forcing, yield, T*)": _where(worst_wall),
     }
 
     a2 = [

@@ -38,6 +38,7 @@ SUMMARY_FIELDS = (
     "regime",
     "alpha_max_forced",
     "forced_steady",
+    "alpha_wall_forced",
     "alpha_max_residual",
     "residual_steady",
     "yield_height",
@@ -147,7 +148,7 @@ def _kernel():
         np.zeros(2),
         1,
         1,
-        np.zeros(3),
+        np.zeros((2, 3)),
         np.zeros(0, dtype=np.int64),
         np.zeros((0, 3, 9)),
     )
@@ -206,6 +207,10 @@ class SlopeResult:
     alpha_max_forced: float | None
     forced_spread: float | None
     forced_steady: bool
+    #: alpha at the wall over the same window: the maximum of the *flowing* solution
+    #: (z3) is at the wall, while the spatial maximum can sit in a band above zeta_Y
+    #: that yielded during the start-up transient and froze (section IV A)
+    alpha_wall_forced: float | None
     alpha_max_residual: float | None
     residual_steady: bool
     yield_height: float | None
@@ -298,7 +303,7 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     wanted = sorted({*snapshot_times, t_window, case.t_end})
     snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
     snaps = np.full((len(wanted), 3, n + 1), np.nan)
-    history = np.full(n_steps // sample_every + 1, np.nan)
+    history = np.full((2, n_steps // sample_every + 1), np.nan)  # max over zeta, wall
     q = np.zeros((3, n + 1))
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
@@ -319,11 +324,12 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         snaps,
     )
     wall = time.perf_counter() - t0
-    times = np.arange(history.size) * sample_every * dt
+    times = np.arange(history.shape[1]) * sample_every * dt
     ok = status == OK
-    valid = np.isfinite(history)
-    times, amax = times[valid], history[valid]
+    valid = np.isfinite(history[0])
+    times, amax, awall = times[valid], history[0, valid], history[1, valid]
     forced = _window_stats(times, amax, 0.5 * case.t_star, t_window)
+    forced_wall = _window_stats(times, awall, 0.5 * case.t_star, t_window)
     resid_t0 = case.t_end - 0.25 * (case.t_end - case.t_star)
     resid = _window_stats(times, amax, resid_t0, case.t_end)
     zeta = np.linspace(0.0, case.h, n + 1)
@@ -349,6 +355,7 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         alpha_max_forced=forced[0] if ok else None,
         forced_spread=forced[1] if ok else None,
         forced_steady=forced[2] and ok,
+        alpha_wall_forced=forced_wall[0] if ok else None,
         alpha_max_residual=float(amax[-1]) if ok and amax.size else None,
         residual_steady=resid[2] and ok,
         yield_height=y_height,

@@ -45,8 +45,9 @@ def make_integrator(rates_into, wave_speed, budget_into):
     node.  Returns ``integrate(q, dz, dt, n_steps, p_on, p_off, step_off,
     lo_field, lo_value, hi_field, hi_value, sample_every, watch, history,
     snap_steps, snaps, limit, kinds, budget) -> (status, steps_done)``, which
-    updates ``q[field, node]`` in place, records max over nodes of field
-    ``watch`` in ``history`` every ``sample_every`` steps, copies q into
+    updates ``q[field, node]`` in place, records the max over nodes of field
+    ``watch`` in ``history[0]`` and its value at node 0 in ``history[1]`` every
+    ``sample_every`` steps, copies q into
     ``snaps[k]`` at step ``snap_steps[k]`` and fills ``budget``: the depth
     integral (trapezoid) of each density, integrated in time (trapezoid) where
     ``kinds`` is 1 ("rate") and taken at the last step where it is 0 ("state").
@@ -160,7 +161,8 @@ def make_integrator(rates_into, wave_speed, budget_into):
                 m = q[watch, 0]
                 for j in range(1, nn):
                     m = max(m, q[watch, j])
-                history[n // sample_every] = m
+                history[0, n // sample_every] = m
+                history[1, n // sample_every] = q[watch, 0]
             if n == n_steps:
                 break
             courant = 0.0

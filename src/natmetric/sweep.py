@@ -163,7 +163,13 @@ def run_sweep(
     done: set[tuple[float, ...]] = set()
     if resume and out.exists():
         with open(out, newline="") as fh:
-            for row in csv.DictReader(fh):
+            reader = csv.DictReader(fh)
+            if tuple(reader.fieldnames or ()) != COLUMNS:
+                raise NatmetricInputError(
+                    f"--resume: {out} has other columns than this version writes; "
+                    "delete it or choose another --out"
+                )
+            for row in reader:
                 done.add(_key(row[c] for c in INPUT_COLUMNS))
     elif out.exists() and not resume:
         out.unlink()
