@@ -187,3 +187,10 @@ def test_energy_budget_closes_at_second_order(fig_e):
     assert abs(fine["balance_residual"]) < 1e-4 * fine["work"]
     ratio = crude["balance_residual"] / fine["balance_residual"]
     assert 3 < ratio < 5.5  # halving dz quarters the residual: second-order
+
+
+def test_the_elastic_threshold_sits_at_half_the_yield_stress():
+    from natmetric.paper import elastic_threshold
+
+    x = elastic_threshold(steps=8)
+    assert 0.49 < x < 0.52  # paper: 1/2 (the start-up overshoot doubles the wall stress)

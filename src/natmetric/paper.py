@@ -45,6 +45,26 @@ def _write(path: Path, rows: list[dict], columns: list[str]) -> None:
         w.writerows(rows)
 
 
+def elastic_threshold(h: float = 3.0, yield_: float = 0.3, steps: int = 12) -> float:
+    """Largest x = rho G_x H / sigma_Y (bisection) at which alpha stays exactly 0.
+
+    The paper's threshold is x = 1/2: after the sudden start the elastic stress
+    at the wall overshoots to twice its static value.
+    """
+    lo, hi = 0.3, 0.7
+
+    def creates_alpha(x: float) -> bool:
+        case = SlopeCase(h=h, forcing=x * yield_, yield_=yield_, t_star=50, t_end=50)
+        return bool((run_slope(case).alpha_max > 0).any())
+
+    if creates_alpha(lo) or not creates_alpha(hi):
+        raise ArithmeticError("the elastic threshold is not bracketed by x in [0.3, 0.7]")
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if creates_alpha(mid) else (mid, hi)
+    return lo
+
+
 def _where(row: dict | None) -> tuple | None:
     return row and (row["h"], row["forcing"], row["yield"], row["t_star"])
 
@@ -74,6 +94,8 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
         "relative deviation from (z4)": e.alpha_max_forced / z4 - 1,
         "residual max alpha (paper: > 0)": e.alpha_max_residual,
     }
+
+    report["fig_e"]["alpha stays 0 up to x = rho G_x H/sigma_Y (paper: 1/2)"] = elastic_threshold()
 
     sweep_csv = out / "sweep.csv"
     cases = preset("paper-quick" if quick else "paper")
