@@ -14,4 +14,5 @@ TOPICS = (
     "appendix_b",
     "relabeling",
     "three_d",
+    "maxwell_1d",
 )
