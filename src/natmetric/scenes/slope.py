@@ -17,6 +17,7 @@ from natmetric import symbols as sy
 from natmetric.geometry import LagrangianMap, T, label_symbols
 from natmetric.kernel_spec import KernelSpec, checked_rewrite
 from natmetric.natural_metric import NaturalMetric, paper_g1
+from natmetric.scenes.g1 import kernel_parts, relax_g1
 
 
 @dataclass(frozen=True)
@@ -100,31 +101,15 @@ def derive_system(ansatz: SlopeAnsatz | None = None, plasticity=None) -> SlopeSy
     p~ independent of xi (Appendix A); finally the change of variables
     beta = e^-alpha X' - sigma~, d_t X' = d_zeta U, which must eliminate X'.
     """
-    from natmetric.constitutive import (
-        Bingham,
-        K_r3,
-        contract,
-        elastic_energy,
-        elastic_stress_cartesian,
-        relaxation_rate,
-        strain_energy,
-    )
+    from natmetric.constitutive import Bingham, contract, elastic_energy, relaxation_rate
     from natmetric.constitutive import stress as stress_d6
     from natmetric.momentum import momentum_residual, project_on_basis
-    from natmetric.reduction import reduce_relaxation
 
     A = ansatz or slope_ansatz()
     plasticity = plasticity or Bingham()
     zeta, t = A.zeta, A.t
     g, nat = A.geometry, A.natural_metric
-    eps_X = strain_energy(g.metric, nat.inverse)
-    a, b = sp.Dummy("alpha", real=True), sp.Dummy("beta", real=True)
-    red = reduce_relaxation(nat.subs({A.alpha: a, A.beta: b}), g.inverse_metric, sy.nu, sy.K)
-    K = K_r3(nat.matrix, g.inverse_metric)
-    back = {a: A.alpha, b: A.beta}
-    d_alpha = red.rates[a].subs(back).subs(sy.K, K)
-    d_beta = red.rates[b].subs(back).subs(sy.K, K)
-    sigma_X = elastic_stress_cartesian(g.F, nat.inverse)[0, 1] / sy.S
+    d_alpha, d_beta, eps_X, sigma_X, K = relax_g1(g, A.alpha, A.beta)
     d_sigma = sigma_X.diff(t).subs({A.alpha.diff(t): d_alpha, A.beta.diff(t): d_beta})
     P = stress_d6(g.inverse_metric, nat.inverse, A.p)
     proj = project_on_basis(g, momentum_residual(g, P, A.gravity))
@@ -178,14 +163,11 @@ def kernel_spec() -> KernelSpec:
     small alpha); the alpha rate is written with eps; nu(Eps) of (*3) is a
     branch that is 0 for Eps <= (sigma_Y/S)^2, so Eps = 0 never divides.
     """
-    from sympy.codegen.cfunctions import expm1
-
     system = derive_system()
     alpha_f, sigma_f, U_f = system.fields
     zeta = system.ansatz.zeta
     a, s, u = (sp.Symbol(n, real=True) for n in ("alpha", "sigma", "U"))
     da, ds, du = (sp.Symbol(f"d_{n}", real=True) for n in ("alpha", "sigma", "U"))
-    eps_s, nu_s = sp.Symbol("eps", real=True), sp.Symbol("nu", real=True)
     body, Y = sp.Symbol("body_force", real=True), sp.Symbol("yield_stress", real=True)
     units = {sy.S: 1, sy.rho: 1, sy.eta_p: 1, sy.G_x: body, sy.sigma_Y: Y}
     plain = {alpha_f.diff(zeta): da, sigma_f.diff(zeta): ds, U_f.diff(zeta): du}
@@ -194,35 +176,23 @@ def kernel_spec() -> KernelSpec:
     def to_plain(expr: sp.Expr) -> sp.Expr:
         return expr.xreplace(plain).xreplace(fields).subs(units)
 
-    em = sp.Symbol("em", real=True)  # expm1(alpha): the one exponential per point
-    on_em = {em: expm1(a)}
     eps = to_plain(system.eps)
-    # e^alpha = 1 + em, e^-alpha = 1/(1 + em), e^alpha + e^-alpha - 2 = em^2/(1 + em)
-    eps_code = checked_rewrite(eps, s**2 * (1 + em) + em**2 / (1 + em), "Eps", assume=on_em)
-    nu_derived = to_plain(system.nu_law).xreplace({eps: eps_s})
-    nu_code = sp.Piecewise((0, eps_s <= Y**2), (1 - Y / sp.sqrt(eps_s), True))
-    _check_branch(nu_derived, nu_code, eps_s, Y)
-    rates = []
-    for f in system.fields:
-        r = to_plain(system.rates[f]).subs(sy.nu, nu_s)
-        r_code = r.subs(sp.exp(a), 1 + em)
-        if f is alpha_f:  # eliminate sigma^2 in favour of eps
-            r = sp.cancel(r.subs(s**2, (eps_s - (sp.exp(a) + sp.exp(-a) - 2)) * sp.exp(-a)))
-            r_code = sp.cancel(r.subs(sp.exp(a), 1 + em))
-        rates.append(
-            checked_rewrite(
-                r.subs(eps_s, eps), r_code, f"d_t {f.func.__name__}", assume={eps_s: eps, **on_em}
-            )
-        )
+    aux, rates, eps_s, nu_s, sigma2 = kernel_parts(
+        a,
+        s,
+        Y,
+        eps,
+        to_plain(system.nu_law),
+        [to_plain(system.rates[f]) for f in system.fields],
+        [f"d_t {f.func.__name__}" for f in system.fields],
+    )
     doc = (
         "(eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)\n"
         "and nu(Eps) (*3), nondimensional (S = rho = eta_p = 1, section IV D).\n"
         "Arguments: the fields, their d/dzeta, body_force = (rho G_x H/S)/(H/l0),\n"
         "yield_stress = sigma_Y/S."
     )
-    aux = (("em", expm1(a)), ("eps", eps_code), ("nu", nu_code))
     diss = to_plain(system.dissipation).subs(sy.nu, nu_s)
-    sigma2 = (eps_s - (sp.exp(a) + sp.exp(-a) - 2)) * sp.exp(-a)  # sigma^2 from (Eps)
     diss_code = checked_rewrite(
         diss, sp.factor(sp.cancel(diss.subs(s**2, sigma2))), "dissipation", assume={eps_s: eps}
     )
@@ -243,18 +213,6 @@ def kernel_spec() -> KernelSpec:
         doc,
         budget=budget,
     )
-
-
-def _check_branch(derived: sp.Expr, code: sp.Expr, eps: sp.Symbol, Y: sp.Symbol) -> None:
-    """nu as printed equals the derived Max form on both sides of the yield point."""
-    f_d = sp.lambdify((eps, Y), derived, "math")
-    f_c = sp.lambdify((eps, Y), code, "math")
-    for e in (1e-12, 0.003, 0.0899, 0.09, 0.0901, 0.5, 3.0):
-        for y in (0.0, 0.05, 0.3):
-            if e == 0 and y == 0:
-                continue
-            if abs(f_d(e, y) - f_c(e, y)) > 1e-15:
-                raise ArithmeticError(f"nu rewrite differs at Eps={e}, sigma_Y/S={y}")
 
 
 @dataclass(frozen=True)
