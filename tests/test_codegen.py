@@ -21,6 +21,8 @@ def test_committed_kernel_is_fresh(capsys):
 
 
 def test_a_stale_copy_is_detected(tmp_path, monkeypatch, capsys):
+    for t in codegen.targets():
+        (tmp_path / t.path.name).write_text(t.path.read_text())
     text = codegen.targets()[0].path.read_text()
     (tmp_path / "slope_kernel.py").write_text(
         text.replace("r_U = body_force + d_sigma", "r_U = body_force + 2*d_sigma")

@@ -18,6 +18,7 @@ import argparse
 import contextlib
 import importlib
 import io
+import math
 import os
 import sys
 import time
@@ -221,6 +222,31 @@ def cmd_paper(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_shear(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.shear_flow import bingham_table, run_shear
+
+    results = bingham_table(args.yield_) if args.table else [run_shear(args.rate, args.yield_)]
+    if args.json:
+        out = [r.summary() for r in results]
+        print(json.dumps(out if args.table else out[0]))
+        return 0
+    print(
+        f"{'rate':>8} {'steady':>6} {'sigma~':>9} {'sqrt(Eps)':>9} {'nu sqrt(Eps)/rate-1':>20}"
+        f" {'Eps/sigma~^2':>12}"
+    )
+    for r in results:
+        if r.sigma is None:
+            print(f"{r.shear_rate:8.3g} {r.status}")
+            continue
+        print(
+            f"{r.shear_rate:8.3g} {r.steady!s:>6} {r.sigma:9.5f} {math.sqrt(r.eps):9.5f} "
+            f"{r.bingham_deviation:20.4f} {r.eps_over_sigma2:12.4f}"
+        )
+    return 0
+
+
 def _require_matplotlib() -> None:
     try:
         import matplotlib  # noqa: F401
@@ -288,6 +314,17 @@ def build_parser() -> argparse.ArgumentParser:
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
     sw.add_argument("--quiet", action="store_true", help="no progress bar")
     sw.set_defaults(func=cmd_sweep)
+
+    sh = sub.add_parser("shear", help="steady simple shear against Bingham's law")
+    sh.add_argument("--rate", type=float, default=0.1, help="shear rate in 1/tau0")
+    sh.add_argument("--yield", dest="yield_", type=float, default=0.3, help="sigma_Y / S")
+    sh.add_argument(
+        "--table",
+        action="store_true",
+        help="a range of rates (where Eps ~ sigma^2/S^2 stops holding)",
+    )
+    sh.add_argument("--json", action="store_true", help="JSON output")
+    sh.set_defaults(func=cmd_shear)
 
     pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
     pa.add_argument("--out", required=True, help="output folder")

@@ -38,9 +38,10 @@ class Target:
 
 
 def targets() -> list[Target]:
+    from natmetric.scenes.shear import kernel_spec as shear_spec
     from natmetric.scenes.slope import kernel_spec as slope_spec
 
-    return [Target("slope_kernel", slope_spec)]
+    return [Target("slope_kernel", slope_spec), Target("shear_kernel", shear_spec)]
 
 
 def _body(spec: KernelSpec, printer, indent: str = "    ") -> list[str]:

@@ -195,3 +195,44 @@ def make_integrator(rates_into, wave_speed, budget_into):
         return OK, n_steps
 
     return integrate
+
+
+def make_ode_integrator(rates_into):
+    """Compile a classical RK4 integrator for a 0-D generated kernel (no d/dzeta terms).
+
+    Returns ``integrate_ode(q, dt, n_steps, p, sample_every, history, limit)
+    -> (status, steps_done)``: q (fields) is updated in place and copied into
+    ``history[:, k]`` every ``sample_every`` steps; the same clean stops as the
+    column integrator.
+    """
+
+    @njit
+    def integrate_ode(q, dt, n_steps, p, sample_every, history, limit):
+        nf = q.shape[0]
+        dq = np.zeros(nf)  # a homogeneous scene has no gradients
+        stages = np.zeros((5, nf))
+        k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+        for n in range(n_steps + 1):
+            if n % sample_every == 0:
+                history[:, n // sample_every] = q
+            if n == n_steps:
+                break
+            rates_into(q, dq, p, k1)
+            for f in range(nf):
+                tmp[f] = q[f] + 0.5 * dt * k1[f]
+            rates_into(tmp, dq, p, k2)
+            for f in range(nf):
+                tmp[f] = q[f] + 0.5 * dt * k2[f]
+            rates_into(tmp, dq, p, k3)
+            for f in range(nf):
+                tmp[f] = q[f] + dt * k3[f]
+            rates_into(tmp, dq, p, k4)
+            for f in range(nf):
+                q[f] += dt * (k1[f] + 2.0 * k2[f] + 2.0 * k3[f] + k4[f]) / 6.0
+                if not np.isfinite(q[f]):
+                    return NON_FINITE, n + 1
+                if abs(q[f]) > limit:
+                    return RUNAWAY, n + 1
+        return OK, n_steps
+
+    return integrate_ode
