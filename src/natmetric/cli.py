@@ -175,6 +175,7 @@ def cmd_slope(args: argparse.Namespace) -> int:
         t_end=args.t_end,
         cells=args.cells,
         cfl=args.cfl,
+        omega=args.omega,
     )
     if args.plot:
         _require_matplotlib()
@@ -299,6 +300,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="cells across the layer (default: dz ~ 0.025 l0, 50 to 200 cells)",
     )
     sl.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
+    sl.add_argument(
+        "--omega",
+        type=float,
+        default=0.0,
+        help="0: tilted slope; > 0: layer shaken at this angular frequency (1/tau0) "
+        "with --forcing the amplitude rho A omega^2 H / S",
+    )
     sl.add_argument("--json", action="store_true", help="print one JSON object")
     sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
     sl.set_defaults(func=cmd_slope)

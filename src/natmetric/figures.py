@@ -109,3 +109,36 @@ def fig_a2(rows: list[dict], path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def fig_shake(rows: list[dict], path: str) -> None:
+    """Residual max alpha of the shaken layer against the amplitude, one line per omega."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    omegas = sorted({r["omega"] for r in rows})
+    cmap = plt.get_cmap("plasma")
+    for k, w in enumerate(omegas):
+        sel = sorted((r for r in rows if r["omega"] == w), key=lambda r: r["forcing"])
+        ax.plot(
+            [r["forcing"] for r in sel],
+            [r["alpha_max_residual"] for r in sel],
+            "o-",
+            ms=3,
+            color=cmap(k / max(1, len(omegas) - 1)),
+            label=f"omega = {w:g}",
+        )
+    y = rows[0]["yield"] if rows else 0.3
+    ax.axvline(y, color="0.6", lw=0.6, ls="--")
+    ax.set_xlabel(r"amplitude $\rho A \omega^2 H / S$")
+    ax.set_ylabel(r"residual $\max_\zeta \alpha$")
+    ax.set_title(
+        f"shaken layer, h = {rows[0]['h']:g}, sigma_Y/S = {y:g}" if rows else "", fontsize=9
+    )
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

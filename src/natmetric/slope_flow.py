@@ -19,7 +19,14 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.solver import CFL_LIMIT, OK, STATUS, make_integrator
+from natmetric.solver import (
+    CFL_LIMIT,
+    OK,
+    STATUS,
+    make_integrator,
+    sine_schedule,
+    step_schedule,
+)
 
 #: Default Courant number: below the scheme's limit of 1 with a margin for the
 #: boundary closure and for alpha < 0 (wave speed e^{-alpha/2} > 1).
@@ -62,12 +69,17 @@ class SlopeCase:
     t_end: float = 200.0
     cells: int | None = None  # None: the default resolution (TARGET_DZ, clamped)
     cfl: float = DEFAULT_CFL
+    #: 0: the tilted slope (steady gravity, section IV).  > 0: the layer shaken
+    #: horizontally as in Nakahara and Matsuo, body force rho A omega^2 sin(omega t)
+    #: for t < T*; then ``forcing`` is the amplitude rho A omega^2 H / S and omega
+    #: is in 1/tau0.
+    omega: float = 0.0
 
     def __post_init__(self) -> None:
         if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
             n = min(MAX_DEFAULT_CELLS, max(MIN_DEFAULT_CELLS, math.ceil(self.h / TARGET_DZ)))
             object.__setattr__(self, "cells", n)
-        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl"):
+        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
             v = getattr(self, name)
             if not isinstance(v, int | float) or not math.isfinite(v):
                 raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
@@ -91,6 +103,8 @@ class SlopeCase:
                 f"--cells must be an integer >= {MIN_CELLS} (the boundary closure needs three "
                 f"nodes per side), got {self.cells!r}"
             )
+        if self.omega < 0:
+            raise NatmetricInputError(f"--omega must be >= 0 (0: steady slope), got {self.omega}")
         if not 0 < self.cfl <= CFL_LIMIT:
             raise NatmetricInputError(
                 f"--cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}"
@@ -130,11 +144,13 @@ def _flag(name: str) -> str:
 
 
 @cache
-def _kernel():
-    """The generated slope kernel and its compiled integrator (compiled here, once)."""
+def _kernel(schedule: str = "step"):
+    """The generated slope kernel and its compiled integrator for a forcing schedule
+    ("step": on until T*; "sine": sin(omega t) until T*), compiled here once."""
     from natmetric.generated import slope_kernel as k
 
-    integrate = make_integrator(k.rates_into, k.wave_speed, k.budget_into)
+    fn = {"step": step_schedule, "sine": sine_schedule}[schedule]
+    integrate = make_integrator(k.rates_into, k.wave_speed, k.budget_into, fn)
     kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
     # a tiny run compiles everything, so that wall_seconds measures integration only
     _call(
@@ -146,7 +162,7 @@ def _kernel():
         2,
         np.zeros(2),
         np.zeros(2),
-        1,
+        np.array([0.05, 1.0]),
         1,
         np.zeros((2, 3)),
         np.zeros(0, dtype=np.int64),
@@ -164,7 +180,7 @@ def _call(
     n_steps,
     p_on,
     p_off,
-    step_off,
+    sched,
     sample_every,
     history,
     snap_steps,
@@ -180,7 +196,7 @@ def _call(
         n_steps,
         p_on,
         p_off,
-        step_off,
+        sched,
         2,
         0.0,
         1,
@@ -291,13 +307,15 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
 
 def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
     """Integrate one case and compute its observables."""
-    k, integrate, kinds = _kernel()
+    shaken = case.omega > 0
+    k, integrate, kinds = _kernel("sine" if shaken else "step")
     n = case.cells
     dz = case.h / n
     dt = case.cfl * dz  # the wave speed is e^{-alpha/2} = 1 at alpha = 0
     n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
     dt = case.t_end / n_steps
-    step_off = round(case.t_star / dt)
+    t_off = round(case.t_star / dt) * dt  # the switch-off on the time grid
+    sched = np.array([t_off, case.omega])
     sample_every = max(1, round(SAMPLE_INTERVAL / dt))
     t_window = 0.75 * case.t_star
     wanted = sorted({*snapshot_times, t_window, case.t_end})
@@ -317,7 +335,7 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         n_steps,
         p_on,
         p_off,
-        step_off,
+        sched,
         sample_every,
         history,
         snap_steps,
@@ -346,8 +364,13 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     if energy:
         stored = energy["kinetic"] + energy["elastic"]
         energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
-    zY, amax_steady = steady_prediction(case)
-    regime = regime_of(case.forcing, case.yield_) if ok else "runaway"
+    zY, amax_steady = steady_prediction(case) if not shaken else (None, None)
+    if not ok:
+        regime = "runaway"
+    elif shaken:  # no steady state to classify by: say whether the layer ever yielded
+        regime = "elastic" if not (amax > 0).any() else "yielded"
+    else:
+        regime = regime_of(case.forcing, case.yield_)
     return SlopeResult(
         case=case,
         status=STATUS[status],

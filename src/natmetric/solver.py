@@ -26,6 +26,8 @@ status code.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from natmetric.jit import njit
@@ -37,12 +39,26 @@ STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: 
 CFL_LIMIT = 1.0
 
 
-def make_integrator(rates_into, wave_speed, budget_into):
+@njit
+def step_schedule(t, s):
+    """Forcing on (factor 1) for t < s[0], off (0) after: the slope's switch-off at T*."""
+    return 1.0 if t < s[0] else 0.0
+
+
+@njit
+def sine_schedule(t, s):
+    """sin(s[1] t) for t < s[0], 0 after: a layer shaken at angular frequency s[1]."""
+    return math.sin(s[1] * t) if t < s[0] else 0.0
+
+
+def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule):
     """Compile an integrator for one generated kernel.
 
     ``wave_speed(q, p)`` is the largest characteristic speed at a node (for the
     Courant check); ``budget_into(q, p, out)`` gives energy densities at a
-    node.  Returns ``integrate(q, dz, dt, n_steps, p_on, p_off, step_off,
+    node; ``schedule(t, s)`` is the forcing factor f(t): each step uses the
+    parameters p_off + f(t_mid) (p_on - p_off) at its midpoint time.  Returns
+    ``integrate(q, dz, dt, n_steps, p_on, p_off, s,
     lo_field, lo_value, hi_field, hi_value, sample_every, watch, history,
     snap_steps, snaps, limit, kinds, budget) -> (status, steps_done)``, which
     updates ``q[field, node]`` in place, records the max over nodes of field
@@ -126,7 +142,7 @@ def make_integrator(rates_into, wave_speed, budget_into):
         n_steps,
         p_on,
         p_off,
-        step_off,
+        sched,
         lo_field,
         lo_value,
         hi_field,
@@ -150,6 +166,8 @@ def make_integrator(rates_into, wave_speed, budget_into):
         half = np.zeros((nf, nn - 1))
         new = np.zeros((nf, nn))
         buf = np.zeros((4, nf))
+        p = np.zeros(p_on.shape[0])
+        p_prev = np.full(p_on.shape[0], np.nan)
         k_snap = 0
         q[lo_field, 0] = lo_value
         q[hi_field, nn - 1] = hi_value
@@ -170,9 +188,14 @@ def make_integrator(rates_into, wave_speed, budget_into):
                 courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
             if courant > CFL_LIMIT:
                 return CFL_EXCEEDED, n
-            p = p_on if n < step_off else p_off
+            factor = schedule((n + 0.5) * dt, sched)
+            changed = False
+            for k in range(p.shape[0]):
+                p[k] = p_off[k] + factor * (p_on[k] - p_off[k])
+                changed = changed or p[k] != p_prev[k]
+                p_prev[k] = p[k]
             if nb:
-                if n == 0 or n == step_off:  # densities depend on p: recompute when it changes
+                if changed:  # densities depend on p: recompute when it changes
                     depth_integrals(q, p, dz, before, tmp)
                 else:  # otherwise the previous step's "after" is this step's "before"
                     for b in range(nb):

@@ -21,7 +21,7 @@ from pathlib import Path
 from natmetric.errors import NatmetricInputError
 from natmetric.slope_flow import SUMMARY_FIELDS, SlopeCase, run_slope
 
-INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl")
+INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega")
 REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
 RESULT_COLUMNS = tuple(k for k in SUMMARY_FIELDS if k != "cells")  # cells is an input
 COLUMNS = INPUT_COLUMNS + RESULT_COLUMNS
@@ -83,13 +83,30 @@ def cases_from_toml(path: Path) -> list[SlopeCase]:
     ]
 
 
+def shake_preset(quick: bool = False) -> list[SlopeCase]:
+    """The shaken layer: amplitude rho A omega^2 H/S against omega, h = 2, sigma_Y/S = 0.3.
+
+    T* = 100 tau0 and 200 tau0 more after the shaking stops; omega from well below
+    to above the layer's quarter-wave frequency pi/(2h) = 0.785 / tau0.
+    """
+    amplitudes = (0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8) if not quick else (0.1, 0.3, 0.6)
+    omegas = (0.1, 0.3, 0.6, 0.785, 1.0, 2.0) if not quick else (0.3, 1.0)
+    return [
+        SlopeCase(h=2.0, forcing=a, yield_=0.3, t_star=100.0, t_end=300.0, omega=w)
+        for a, w in itertools.product(amplitudes, omegas)
+    ]
+
+
 def preset(name: str) -> list[SlopeCase]:
-    """`paper` (Fig. A1 and A2 together), `paper-a1`, `paper-a2`, and `quick` variants."""
+    """`paper` (Fig. A1 and A2 together), `paper-a1`, `paper-a2`, `shake`, and `-quick`
+    variants of each."""
     quick = name.endswith("-quick")
     base = name.removesuffix("-quick")
+    if base == "shake":
+        return shake_preset(quick)
     if base not in ("paper", "paper-a1", "paper-a2"):
         raise NatmetricInputError(
-            f"unknown preset {name!r}; valid: paper, paper-a1, paper-a2 (each with -quick)"
+            f"unknown preset {name!r}; valid: paper, paper-a1, paper-a2, shake (each with -quick)"
         )
     yields = (0.05, 0.1, 0.2, 0.3) if not quick else (0.1, 0.3)
     hs = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0) if not quick else (1.0, 4.0)
@@ -130,7 +147,7 @@ def _key(values: Iterable) -> tuple[float, ...]:
 
 
 def case_key(c: SlopeCase) -> tuple[float, ...]:
-    return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl))
+    return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl, c.omega))
 
 
 def _row(c: SlopeCase) -> dict:
@@ -143,6 +160,7 @@ def _row(c: SlopeCase) -> dict:
         "t_end": c.t_end,
         "cells": c.cells,
         "cfl": c.cfl,
+        "omega": c.omega,
     }
     row.update({k: s[k] for k in RESULT_COLUMNS})
     return row
