@@ -5,13 +5,25 @@ from __future__ import annotations
 import numpy as np
 
 
-def slope_panels(result, path: str) -> None:
-    """alpha, sigma~ and U against zeta at the snapshot times (the paper's Fig. E)."""
+def _pyplot():
+    """matplotlib's pyplot on the Agg backend (files only, no screen)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    return plt
+
+
+def _save(plt, fig, path: str) -> None:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def slope_panels(result, path: str) -> None:
+    """alpha, sigma~ and U against zeta at the snapshot times (the paper's Fig. E)."""
+    plt = _pyplot()
     fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
     names = (r"$\alpha$", r"$\tilde\sigma$", r"$U$")
     cmap = plt.get_cmap("viridis")
@@ -41,9 +53,7 @@ def slope_panels(result, path: str) -> None:
         f"h = {c.h:g}, rho G_x H : sigma_Y : S = {c.forcing:g} : {c.yield_:g} : 1, "
         f"T* = {c.t_star:g}"
     )
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(plt, fig, path)
 
 
 def _markers(ax, rows, x_of, y_of, cmap_name="viridis"):
@@ -66,11 +76,7 @@ def _markers(ax, rows, x_of, y_of, cmap_name="viridis"):
 
 def fig_a1(rows: list[dict], path: str) -> None:
     """Steady max alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     q = np.linspace(0, 0.75, 200)
     ax.plot(q, -0.5 * np.log(1 - q**2), "k-", lw=1, label="(z4)")
@@ -79,18 +85,12 @@ def fig_a1(rows: list[dict], path: str) -> None:
     ax.set_ylabel(r"steady $\max_\zeta \alpha$")
     ax.set_title("circles T* = 100, triangles T* = 200; size/colour: sigma_Y/S", fontsize=8)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(plt, fig, path)
 
 
 def fig_a2(rows: list[dict], path: str) -> None:
     """Residual max alpha (S/sigma_Y)^2 against rho G_x H / sigma_Y, with the fit (*r)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     _markers(
         ax,
@@ -106,18 +106,12 @@ def fig_a2(rows: list[dict], path: str) -> None:
     ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
     ax.set_ylabel(r"residual $\max_\zeta \alpha \; (S/\sigma_Y)^2$")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(plt, fig, path)
 
 
 def fig_shake(rows: list[dict], path: str) -> None:
     """Residual max alpha of the shaken layer against the amplitude, one line per omega."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     omegas = sorted({r["omega"] for r in rows})
     cmap = plt.get_cmap("plasma")
@@ -139,6 +133,4 @@ def fig_shake(rows: list[dict], path: str) -> None:
         f"shaken layer, h = {rows[0]['h']:g}, sigma_Y/S = {y:g}" if rows else "", fontsize=9
     )
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(plt, fig, path)
