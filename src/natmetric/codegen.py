@@ -38,10 +38,16 @@ class Target:
 
 
 def targets() -> list[Target]:
+    from natmetric.scenes.brick import bingham_spec, unified_spec
     from natmetric.scenes.shear import kernel_spec as shear_spec
     from natmetric.scenes.slope import kernel_spec as slope_spec
 
-    return [Target("slope_kernel", slope_spec), Target("shear_kernel", shear_spec)]
+    return [
+        Target("slope_kernel", slope_spec),
+        Target("shear_kernel", shear_spec),
+        Target("brick_bingham_kernel", bingham_spec),
+        Target("brick_unified_kernel", unified_spec),
+    ]
 
 
 def _body(spec: KernelSpec, printer, indent: str = "    ") -> list[str]:
@@ -91,8 +97,7 @@ def render(spec: KernelSpec) -> str:
         f'"""Generated kernel for the {spec.name} scene -- do not edit by hand.',
         "",
         "Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this",
-        "file is stale.  Source: natmetric.scenes."
-        f"{spec.name}.kernel_spec (derived by the symbolic core).",
+        f"file is stale.  Source: {spec.source or f'natmetric.scenes.{spec.name}.kernel_spec'}.",
         f"Symbolic input sha256: {spec.digest()}",
         f"Generator version: {GENERATOR_VERSION}",
         "",

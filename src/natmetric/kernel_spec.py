@@ -33,6 +33,8 @@ class KernelSpec:
     #: energy densities (name, expression in fields/aux/params, "rate" or "state"):
     #: "rate" densities are integrated over depth and time, "state" over depth.
     budget: tuple[tuple[str, sp.Expr, str], ...] = ()
+    #: where the spec is built (for the generated header); default natmetric.scenes.<name>
+    source: str = ""
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)

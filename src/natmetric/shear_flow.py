@@ -73,7 +73,8 @@ def run_shear(shear_rate: float, yield_: float, t_end: float | None = None) -> S
     every = round(1.0 / DT)
     history = np.full((2, n_steps // every + 1), np.nan)
     q = np.zeros(2)
-    status, _ = integrate(q, DT, n_steps, np.array([shear_rate, yield_]), every, history, 1e6)
+    p = np.array([shear_rate, yield_])
+    status, _ = integrate(q, DT, n_steps, p, p, np.array([np.inf]), every, history, 1e6)
     if status != OK:
         return ShearResult(shear_rate, yield_, STATUS[status], False, *([None] * 6))
     a, s = q

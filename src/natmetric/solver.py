@@ -220,19 +220,21 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
     return integrate
 
 
-def make_ode_integrator(rates_into):
+def make_ode_integrator(rates_into, schedule=step_schedule):
     """Compile a classical RK4 integrator for a 0-D generated kernel (no d/dzeta terms).
 
-    Returns ``integrate_ode(q, dt, n_steps, p, sample_every, history, limit)
-    -> (status, steps_done)``: q (fields) is updated in place and copied into
-    ``history[:, k]`` every ``sample_every`` steps; the same clean stops as the
-    column integrator.
+    Returns ``integrate_ode(q, dt, n_steps, p_on, p_off, sched, sample_every,
+    history, limit) -> (status, steps_done)``: each step uses the parameters
+    p_off + f(t_mid) (p_on - p_off) with f = ``schedule(t, sched)``, as the
+    column integrator; q (fields) is updated in place and copied into
+    ``history[:, k]`` every ``sample_every`` steps; the same clean stops.
     """
 
     @njit
-    def integrate_ode(q, dt, n_steps, p, sample_every, history, limit):
+    def integrate_ode(q, dt, n_steps, p_on, p_off, sched, sample_every, history, limit):
         nf = q.shape[0]
         dq = np.zeros(nf)  # a homogeneous scene has no gradients
+        p = np.zeros(p_on.shape[0])
         stages = np.zeros((5, nf))
         k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
         for n in range(n_steps + 1):
@@ -240,6 +242,9 @@ def make_ode_integrator(rates_into):
                 history[:, n // sample_every] = q
             if n == n_steps:
                 break
+            factor = schedule((n + 0.5) * dt, sched)
+            for k in range(p.shape[0]):
+                p[k] = p_off[k] + factor * (p_on[k] - p_off[k])
             rates_into(q, dq, p, k1)
             for f in range(nf):
                 tmp[f] = q[f] + 0.5 * dt * k1[f]

@@ -1,7 +1,7 @@
 """Generated kernel for the slope scene -- do not edit by hand.
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
-file is stale.  Source: natmetric.scenes.slope.kernel_spec (derived by the symbolic core).
+file is stale.  Source: natmetric.scenes.slope.kernel_spec.
 Symbolic input sha256: 3a11cf42323ab755995d4cf7058232c086e2caa602094f4369a36984e2a01f09
 Generator version: 1
 
