@@ -48,3 +48,22 @@ def test_shear_cli_and_bad_input(capsys):
     assert main(["shear", "--rate", "0", "--yield", "0.1"]) == 2
     with pytest.raises(NatmetricInputError, match="--yield"):
         run_shear(0.1, 1.2)
+
+
+def test_imposed_stress_gives_zero_rate_below_yield():
+    from natmetric.shear_flow import run_stress
+
+    for s in (0.0, 0.1, 0.29):
+        r = run_stress(s, 0.3)
+        assert r.steady and r.shear_rate == 0.0 and r.alpha == 0.0
+
+
+def test_imposed_stress_and_imposed_rate_agree_above_yield():
+    from natmetric.shear_flow import run_stress
+
+    by_rate = run_shear(0.2, 0.3)
+    by_stress = run_stress(by_rate.sigma, 0.3)
+    assert by_stress.steady
+    assert math.isclose(by_stress.shear_rate, 0.2, rel_tol=1e-6)
+    # Bingham's law in the model's own variables: nu(Eps) sqrt(Eps) = sqrt(Eps) - sigma_Y/S
+    assert math.isclose(by_stress.bingham_rate, math.sqrt(by_stress.eps) - 0.3, rel_tol=1e-9)

@@ -228,6 +228,21 @@ def cmd_shear(args: argparse.Namespace) -> int:
 
     from natmetric.shear_flow import bingham_table, run_shear
 
+    if args.plot:
+        _require_matplotlib()
+        from natmetric.figures import fig_shear
+        from natmetric.shear_flow import run_stress
+
+        stresses = [run_stress(0.6 * k / 40, args.yield_) for k in range(41)]
+        fig_shear(
+            stresses, bingham_table(args.yield_, rates=(0.01, 0.03, 0.1, 0.2, 0.3)), args.plot
+        )
+    if args.stress is not None:
+        from natmetric.shear_flow import run_stress
+
+        r = run_stress(args.stress, args.yield_)
+        print(json.dumps(r.summary()) if args.json else r.summary())
+        return 0
     results = bingham_table(args.yield_) if args.table else [run_shear(args.rate, args.yield_)]
     if args.json:
         out = [r.summary() for r in results]
@@ -358,6 +373,13 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="a range of rates (where Eps ~ sigma^2/S^2 stops holding)",
     )
+    sh.add_argument(
+        "--stress",
+        type=float,
+        default=None,
+        help="impose this shear stress sigma_xz/S instead of a rate",
+    )
+    sh.add_argument("--plot", metavar="FILE", help="draw the flow curve to FILE (PNG)")
     sh.add_argument("--json", action="store_true", help="JSON output")
     sh.set_defaults(func=cmd_shear)
 

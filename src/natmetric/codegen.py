@@ -40,11 +40,13 @@ class Target:
 def targets() -> list[Target]:
     from natmetric.scenes.brick import bingham_spec, unified_spec
     from natmetric.scenes.shear import kernel_spec as shear_spec
+    from natmetric.scenes.shear import stress_kernel_spec
     from natmetric.scenes.slope import kernel_spec as slope_spec
 
     return [
         Target("slope_kernel", slope_spec),
         Target("shear_kernel", shear_spec),
+        Target("shear_stress_kernel", stress_kernel_spec),
         Target("brick_bingham_kernel", bingham_spec),
         Target("brick_unified_kernel", unified_spec),
     ]
@@ -62,7 +64,7 @@ def _body(spec: KernelSpec, printer, indent: str = "    ") -> list[str]:
     for name, expr in zip(spec.fields, reduced, strict=True):
         lines.append(f"{indent}r_{name} = {printer.doprint(expr)}")
         outs.append(f"r_{name}")
-    lines.append(f"{indent}return {', '.join(outs)}")
+    lines.append(f"{indent}return {', '.join(outs)}{',' if len(outs) == 1 else ''}")
     return lines
 
 

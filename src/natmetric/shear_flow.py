@@ -102,3 +102,60 @@ def bingham_table(
 ):
     """Steady shear over a range of rates: where the reading Eps ~ sigma^2/S^2 stops holding."""
     return [run_shear(r, yield_) for r in rates]
+
+
+@cache
+def _stress_kernel():
+    import sympy as sp
+
+    from natmetric import symbols as sy
+    from natmetric.generated import shear_stress_kernel as k
+    from natmetric.geometry import T
+    from natmetric.scenes.shear import imposed_stress_rate
+
+    rate = imposed_stress_rate()  # derived: the rate that holds sigma~ fixed
+    a, s, nu = sp.symbols("a s nu")
+    plain = rate.subs({sp.Function("alpha")(T): a, sp.Function("sigma")(T): s, sy.nu: nu})
+    if plain.free_symbols - {a, s, nu}:
+        raise ArithmeticError(f"unexpected symbols in the imposed-stress rate: {plain}")
+    return k, make_ode_integrator(k.rates_into), sp.lambdify((a, s, nu), plain, "math")
+
+
+@dataclass(frozen=True)
+class StressResult:
+    """Steady simple shear at an imposed shear stress: the shear rate it settles to."""
+
+    stress: float
+    yield_: float
+    steady: bool
+    alpha: float
+    eps: float
+    shear_rate: float  # from d_t sigma~ = 0 (derived)
+    bingham_rate: float  # (S sqrt(Eps) - sigma_Y)/eta_p above yield, 0 below
+
+    def summary(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def run_stress(stress: float, yield_: float, t_end: float = 2000.0) -> StressResult:
+    """Hold sigma~ = ``stress`` from alpha = 0 and let alpha and the shear rate settle."""
+    for name, v in (("--stress", stress), ("--yield", yield_)):
+        if not math.isfinite(v):
+            raise NatmetricInputError(f"{name} must be a finite number, got {v}")
+    if not 0 <= stress < 1:
+        raise NatmetricInputError(f"--stress (sigma_xz/S) must be in [0, 1), got {stress}")
+    if not 0 <= yield_ < 1:
+        raise NatmetricInputError(f"--yield (sigma_Y/S) must be in [0, 1), got {yield_}")
+    k, integrate, rate_of = _stress_kernel()
+    n_steps = math.ceil(t_end / DT)
+    every = round(1.0 / DT)
+    history = np.full((1, n_steps // every + 1), np.nan)
+    q = np.zeros(1)
+    p = np.array([stress, yield_])
+    integrate(q, DT, n_steps, p, p, np.array([np.inf]), every, history, 1e6)
+    a = float(q[0])
+    with np.errstate(divide="ignore", invalid="ignore"):  # Eps = 0 at zero stress
+        aux = k.aux_numpy(np.array(a), stress, yield_)
+    eps, nu = float(aux["eps"]), float(aux["nu"])
+    steady = bool(abs(a - history[0, -2]) <= 1e-9 * max(abs(a), 1e-300))
+    return StressResult(stress, yield_, steady, a, eps, rate_of(a, stress, nu), nu * math.sqrt(eps))

@@ -89,3 +89,52 @@ def kernel_spec() -> KernelSpec:
     return KernelSpec(
         "shear", ("alpha", "sigma"), ("shear_rate", "yield_stress"), aux, tuple(rates), doc
     )
+
+
+def imposed_stress_rate() -> sp.Expr:
+    """The shear rate that holds sigma~ fixed: d_t sigma~ = 0 solved for d gamma/dt.
+
+    Under an imposed shear stress the rate is the unknown; it comes from the
+    derived d_t sigma~ (here e^alpha nu sigma~), in terms of alpha(t), sigma(t), nu.
+    """
+    system = derive_system()
+    sol = sp.solve(sp.Eq(system.rates[system.fields[1]], 0), SHEAR_RATE)
+    if len(sol) != 1:
+        raise ArithmeticError(f"expected one shear rate, got {sol}")
+    return sol[0]
+
+
+def stress_kernel_spec() -> KernelSpec:
+    """Simple shear at an imposed shear stress (S = eta_p = 1): field alpha; params
+    stress = sigma_xz/S (held fixed) and yield_stress = sigma_Y/S."""
+    system = derive_system()
+    alpha_f, sigma_f = system.fields
+    a = sp.Symbol("alpha", real=True)
+    stress, Y = sp.Symbol("stress", real=True), sp.Symbol("yield_stress", real=True)
+    units = {sy.S: 1, sy.eta_p: 1, sy.sigma_Y: Y}
+
+    def to_plain(expr: sp.Expr) -> sp.Expr:
+        return expr.xreplace({alpha_f: a, sigma_f: stress}).subs(units)
+
+    aux, rates, *_ = kernel_parts(
+        a,
+        stress,
+        Y,
+        to_plain(system.eps),
+        to_plain(system.nu_law),
+        [to_plain(system.rates[alpha_f])],
+        ["d_t alpha"],
+    )
+    doc = (
+        "Simple shear at an imposed shear stress: d_t alpha from (d7), (r3) with sigma~ held\n"
+        "fixed (the shear rate follows from d_t sigma~ = 0), nondimensional (S = eta_p = 1)."
+    )
+    return KernelSpec(
+        "shear_stress",
+        ("alpha",),
+        ("stress", "yield_stress"),
+        aux,
+        tuple(rates),
+        doc,
+        source="natmetric.scenes.shear.stress_kernel_spec",
+    )
