@@ -9,11 +9,10 @@ leaves a residual alpha.
 """
 
 import argparse
-import csv
 from pathlib import Path
 
 from natmetric.figures import fig_shake
-from natmetric.sweep import preset, run_sweep
+from natmetric.sweep import preset, read_results, run_sweep
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--quick", action="store_true")
@@ -22,14 +21,7 @@ args = ap.parse_args()
 out = Path(args.out)
 table = out.with_suffix(".csv")
 run_sweep(preset("shake-quick" if args.quick else "shake"), table)
-with open(table, newline="") as fh:
-    rows = [
-        {
-            k: (float(v) if k in ("h", "forcing", "yield", "omega", "alpha_max_residual") else v)
-            for k, v in r.items()
-        }
-        for r in csv.DictReader(fh)
-    ]
+rows = read_results(table)
 fig_shake(rows, str(out))
 for w in sorted({r["omega"] for r in rows}):
     yielded = sorted(r["forcing"] for r in rows if r["omega"] == w and r["alpha_max_residual"] > 0)

@@ -13,29 +13,10 @@ import math
 from pathlib import Path
 
 from natmetric.slope_flow import SlopeCase, run_slope
-from natmetric.sweep import preset, run_sweep, text_progress
+from natmetric.sweep import preset, read_results, run_sweep, text_progress
 
 FIG_E = SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
 FIG_E_TIMES = (5.0, 10.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0)
-
-
-def _read(path: Path) -> list[dict]:
-    rows = []
-    with open(path, newline="") as fh:
-        for row in csv.DictReader(fh):
-            out = {}
-            for k, v in row.items():
-                if v in ("", "None"):
-                    out[k] = None
-                elif v in ("True", "False"):
-                    out[k] = v == "True"
-                else:
-                    try:
-                        out[k] = float(v)
-                    except ValueError:
-                        out[k] = v
-            rows.append(out)
-    return rows
 
 
 def _write(path: Path, rows: list[dict], columns: list[str]) -> None:
@@ -100,7 +81,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     sweep_csv = out / "sweep.csv"
     cases = preset("paper-quick" if quick else "paper")
     run_sweep(cases, sweep_csv, jobs=jobs, resume=True, progress=text_progress)
-    rows = [r for r in _read(sweep_csv) if r["status"] == "ok"]
+    rows = [r for r in read_results(sweep_csv) if r["status"] == "ok"]
 
     a1 = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and r["forced_steady"]]
     a1_unsteady = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and not r["forced_steady"]]

@@ -40,9 +40,6 @@ class ReducedRelaxation:
     dropped: tuple[int, int]
     K_consistent: sp.Expr
 
-    def rate_list(self, params: tuple[sp.Symbol, ...]) -> list[sp.Expr]:
-        return [self.rates[p] for p in params]
-
 
 def _components(n: int) -> list[tuple[int, int]]:
     return [(i, j) for i in range(n) for j in range(i, n)]

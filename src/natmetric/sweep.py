@@ -212,6 +212,23 @@ def run_sweep(
     return written
 
 
+def read_results(path: Path) -> list[dict]:
+    """Rows of a sweep CSV with numbers as floats, True/False as bools, empty as None."""
+
+    def value(v: str):
+        if v in ("", "None"):
+            return None
+        if v in ("True", "False"):
+            return v == "True"
+        try:
+            return float(v)
+        except ValueError:
+            return v
+
+    with open(path, newline="") as fh:
+        return [{k: value(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
 def text_progress(k: int, n: int) -> None:
     """A one-line progress bar on stderr."""
     width = 30
