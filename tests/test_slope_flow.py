@@ -57,8 +57,34 @@ def test_fig_a1_box_steady_alpha_follows_z4(h, forcing, yield_):
     # h >~ 6, need longer: their viscous time h^2 tau0 exceeds T*/2)
     r = run_slope(SlopeCase(h=h, forcing=forcing, yield_=yield_, t_star=100, t_end=120))
     _, z4 = steady_prediction(r.case)
-    assert r.forced_steady
+    assert r.forced_steady and r.wall_steady and r.flow_steady
     assert abs(r.alpha_max_forced / z4 - 1) < 0.01
+    assert abs(r.alpha_wall_forced / z4 - 1) < 0.01
+
+
+def test_fig_a1_near_yield_the_spatial_max_is_a_frozen_band_and_the_wall_is_late():
+    # x = 1.02: the paper's criterion passes on the spatial maximum, which sits in a
+    # band above zeta_Y frozen since the start-up overshoot (23 % above (z4)); the
+    # wall approaches (z3) on the diverging relaxation time, and the criterion on
+    # the wall series says so.  Four times longer, the wall is within 1 %.
+    case = SlopeCase(h=4, forcing=0.051, yield_=0.05, t_star=100, t_end=100)
+    r = run_slope(case)
+    zeta_y, z4 = steady_prediction(case)
+    assert r.forced_steady and r.alpha_max_forced / z4 - 1 > 0.1
+    assert not r.wall_steady and not r.flow_steady
+    k = list(r.snapshot_times).index(75.0)
+    assert r.zeta[r.snapshots[k, 0].argmax()] > zeta_y  # the maximum is above yield
+    late = run_slope(SlopeCase(h=4, forcing=0.051, yield_=0.05, t_star=400, t_end=400))
+    assert late.wall_steady and abs(late.alpha_wall_forced / z4 - 1) < 0.01
+
+
+def test_fig_a1_a_ringing_thick_layer_is_not_a_steady_flow():
+    # h = 8 at T* = 100: alpha's spread passes 2 % but its mean is 1.6 % off (z4);
+    # the surface velocity still rings, so the case is left out (steady at T* = 400)
+    r = run_slope(SlopeCase(h=8, forcing=0.1, yield_=0.05, t_star=100, t_end=100))
+    _, z4 = steady_prediction(r.case)
+    assert r.wall_steady and abs(r.alpha_wall_forced / z4 - 1) > 0.01
+    assert not r.flow_steady
 
 
 @pytest.mark.parametrize("x", [1.1, 1.2, 1.3])

@@ -74,15 +74,29 @@ def _markers(ax, rows, x_of, y_of, cmap_name="viridis"):
         )
 
 
-def fig_a1(rows: list[dict], path: str) -> None:
-    """Steady max alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1)."""
+def fig_a1(rows: list[dict], path: str, spatial: list[dict] = ()) -> None:
+    """Steady alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1).
+
+    ``rows``: steady flows, alpha at the wall (the maximum of the flowing
+    solution); ``spatial``: the paper's spatial maximum where it passes the
+    steadiness test, drawn small and grey (near yield it holds a frozen band)."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     q = np.linspace(0, 0.75, 200)
     ax.plot(q, -0.5 * np.log(1 - q**2), "k-", lw=1, label="(z4)")
-    _markers(ax, rows, lambda r: r["forcing"], lambda r: r["alpha_max_forced"])
+    if spatial:
+        ax.scatter(
+            [r["forcing"] for r in spatial],
+            [r["alpha_max_forced"] for r in spatial],
+            s=4,
+            color="0.6",
+            marker="x",
+            linewidths=0.5,
+            label=r"spatial max (paper's observable)",
+        )
+    _markers(ax, rows, lambda r: r["forcing"], lambda r: r["alpha_wall_forced"])
     ax.set_xlabel(r"$\rho G_x H / S$")
-    ax.set_ylabel(r"steady $\max_\zeta \alpha$")
+    ax.set_ylabel(r"steady $\alpha$ at the wall")
     ax.set_title("circles T* = 100, triangles T* = 200; size/colour: sigma_Y/S", fontsize=8)
     ax.legend(fontsize=8)
     _save(plt, fig, path)

@@ -83,38 +83,53 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     run_sweep(cases, sweep_csv, jobs=jobs, resume=True, progress=text_progress)
     rows = [r for r in read_results(sweep_csv) if r["status"] == "ok"]
 
-    a1 = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and r["forced_steady"]]
-    a1_unsteady = [r for r in rows if r["yield"] < r["forcing"] < 0.72 and not r["forced_steady"]]
-    for r in a1:
+    # Fig. A1.  The paper plots the spatial maximum of alpha where it is steady over
+    # T*/2..3T*/4.  Near yield (x = rho G_x H/sigma_Y <~ 1.1) that maximum sits in a
+    # band above zeta_Y that yielded in the start-up overshoot and froze, and the
+    # wall, where the flowing solution (z3) has its maximum, is still approaching
+    # (z3) because its relaxation time diverges at yield.  The comparison with (z4)
+    # therefore uses the wall value over the same window, with the paper's
+    # steadiness criterion applied to that same series; the spatial maximum is
+    # reported beside it.  A flow is steady when the surface velocity passes the
+    # same test: thick layers (h = 8, T* = 100) still ring at 1-2 % and their
+    # window mean is off by as much.
+    box = [r for r in rows if r["yield"] < r["forcing"] < 0.72]
+    a1 = [r for r in box if r["forced_steady"]]
+    for r in box:
         r["z4"] = -0.5 * math.log(1 - r["forcing"] ** 2)
         r["deviation"] = r["alpha_max_forced"] / r["z4"] - 1
         r["wall_deviation"] = r["alpha_wall_forced"] / r["z4"] - 1
+    wall = [r for r in box if r["wall_steady"] and r["flow_steady"]]
     columns = [
         "h",
         "forcing",
         "yield",
         "t_star",
         "alpha_max_forced",
+        "forced_steady",
         "alpha_wall_forced",
+        "wall_steady",
+        "flow_steady",
         "z4",
         "deviation",
         "wall_deviation",
     ]
-    _write(out / "fig_a1.csv", a1, columns)
-    fig_a1(a1, str(out / "fig_a1.png"))
+    _write(out / "fig_a1.csv", box, columns)
+    fig_a1(wall, str(out / "fig_a1.png"), spatial=a1)
     worst = max(a1, key=lambda r: abs(r["deviation"]), default=None)
-    worst_wall = max(a1, key=lambda r: abs(r["wall_deviation"]), default=None)
+    worst_wall = max(wall, key=lambda r: abs(r["wall_deviation"]), default=None)
     report["fig_a1"] = {
-        "steady cases": len(a1),
-        "not steady in T*/2..3T*/4 (left out, as in the paper)": len(a1_unsteady),
-        "within 1% of (z4)": sum(abs(r["deviation"]) < 0.01 for r in a1),
-        "worst deviation": worst and worst["deviation"],
-        "worst case (h, forcing, yield, T*)": _where(worst),
-        "wall alpha within 1% of (z4) (the flowing solution's maximum)": sum(
-            abs(r["wall_deviation"]) < 0.01 for r in a1
+        "cases in the box": len(box),
+        "wall alpha and surface U steady in T*/2..3T*/4": len(wall),
+        "of these, within 1% of (z4) (issue bound)": sum(
+            abs(r["wall_deviation"]) < 0.01 for r in wall
         ),
         "worst wall deviation": worst_wall and worst_wall["wall_deviation"],
         "worst wall case (h, forcing, yield, T*)": _where(worst_wall),
+        "spatial max steady (the paper's plotted observable)": len(a1),
+        "of these, within 1% of (z4)": sum(abs(r["deviation"]) < 0.01 for r in a1),
+        "worst spatial-max deviation (frozen band near yield)": worst and worst["deviation"],
+        "worst spatial-max case (h, forcing, yield, T*)": _where(worst),
     }
 
     a2 = [

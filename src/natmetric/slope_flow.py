@@ -46,6 +46,8 @@ SUMMARY_FIELDS = (
     "alpha_max_forced",
     "forced_steady",
     "alpha_wall_forced",
+    "wall_steady",
+    "flow_steady",
     "alpha_max_residual",
     "residual_steady",
     "yield_height",
@@ -227,6 +229,12 @@ class SlopeResult:
     #: (z3) is at the wall, while the spatial maximum can sit in a band above zeta_Y
     #: that yielded during the start-up transient and froze (section IV A)
     alpha_wall_forced: float | None
+    #: the paper's steadiness criterion applied to the wall series: near yield the
+    #: relaxation time at the wall diverges and the spatial maximum (a frozen band)
+    #: looks steady while the wall still approaches (z3)
+    wall_steady: bool
+    #: the same criterion on the surface velocity U(H): the flow itself is steady
+    flow_steady: bool
     alpha_max_residual: float | None
     residual_steady: bool
     yield_height: float | None
@@ -321,7 +329,8 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     wanted = sorted({*snapshot_times, t_window, case.t_end})
     snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
     snaps = np.full((len(wanted), 3, n + 1), np.nan)
-    history = np.full((2, n_steps // sample_every + 1), np.nan)  # max over zeta, wall
+    # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
+    history = np.full((5, n_steps // sample_every + 1), np.nan)
     q = np.zeros((3, n + 1))
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
@@ -346,8 +355,10 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     ok = status == OK
     valid = np.isfinite(history[0])
     times, amax, awall = times[valid], history[0, valid], history[1, valid]
+    u_top = history[4, valid]
     forced = _window_stats(times, amax, 0.5 * case.t_star, t_window)
     forced_wall = _window_stats(times, awall, 0.5 * case.t_star, t_window)
+    forced_u = _window_stats(times, u_top, 0.5 * case.t_star, t_window)
     resid_t0 = case.t_end - 0.25 * (case.t_end - case.t_star)
     resid = _window_stats(times, amax, resid_t0, case.t_end)
     zeta = np.linspace(0.0, case.h, n + 1)
@@ -379,6 +390,8 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         forced_spread=forced[1] if ok else None,
         forced_steady=forced[2] and ok,
         alpha_wall_forced=forced_wall[0] if ok else None,
+        wall_steady=forced_wall[2] and ok,
+        flow_steady=forced_u[2] and ok,
         alpha_max_residual=float(amax[-1]) if ok and amax.size else None,
         residual_steady=resid[2] and ok,
         yield_height=y_height,

@@ -62,7 +62,8 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
     lo_field, lo_value, hi_field, hi_value, sample_every, watch, history,
     snap_steps, snaps, limit, kinds, budget) -> (status, steps_done)``, which
     updates ``q[field, node]`` in place, records the max over nodes of field
-    ``watch`` in ``history[0]`` and its value at node 0 in ``history[1]`` every
+    ``watch`` in ``history[0]`` and its value at node 0 in ``history[1]`` (and, if
+    history has more rows, field f at the last node in ``history[2 + f]``) every
     ``sample_every`` steps, copies q into
     ``snaps[k]`` at step ``snap_steps[k]`` and fills ``budget``: the depth
     integral (trapezoid) of each density, integrated in time (trapezoid) where
@@ -181,6 +182,8 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
                     m = max(m, q[watch, j])
                 history[0, n // sample_every] = m
                 history[1, n // sample_every] = q[watch, 0]
+                for f in range(history.shape[0] - 2):
+                    history[2 + f, n // sample_every] = q[f, nn - 1]
             if n == n_steps:
                 break
             courant = 0.0

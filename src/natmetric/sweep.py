@@ -230,9 +230,14 @@ def read_results(path: Path) -> list[dict]:
 
 
 def text_progress(k: int, n: int) -> None:
-    """A one-line progress bar on stderr."""
+    """A one-line progress bar on stderr (redrawn in place on a terminal; in a log
+    file, one line per tenth of the sweep)."""
     width = 30
     filled = width * k // max(1, n)
+    if not sys.stderr.isatty():
+        if k == n or (10 * k) // max(1, n) > (10 * (k - 1)) // max(1, n):
+            sys.stderr.write(f"[{'#' * filled}{'.' * (width - filled)}] {k}/{n}\n")
+        return
     sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {k}/{n}")
     if k == n:
         sys.stderr.write("\n")
