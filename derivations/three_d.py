@@ -132,5 +132,39 @@ def check_slope_3d(rec: Record) -> None:
     )
 
 
+@topic.check(
+    "3-D slope (b)",
+    "d_t b = L b + b L^T + nu (K 1 - b) for b = F g_nat^-1 F^T; steady K^3 + K s^2 = 1",
+)
+def check_slope_3d_left_tensor(rec: Record) -> None:
+    from natmetric.scenes.slope3d import B_COMPONENTS, derive_system, steady_polynomial
+
+    system = derive_system()
+    Bm = sp.zeros(3, 3)
+    for name, i, j in B_COMPONENTS:
+        Bm[i, j] = Bm[j, i] = system.b_of[name]
+    L = sp.zeros(3, 3)
+    L[0, 2] = system.Up  # grad v for v = (U(zeta), 0, 0)
+    form = L * Bm + Bm * L.T + sy.nu * (system.K * sp.eye(3) - Bm)
+    rec.expect(
+        [system.rates_derived[name] for name, _, _ in B_COMPONENTS],
+        [form[i, j] for _, i, j in B_COMPONENTS],
+        "chain rule through the L D L^T rates = L b + b L^T + nu (K 1 - b) (X' drops out)",
+    )
+    rec.expect(1 / system.K, adjugate_plain(Bm).trace() / 3, "K = 3 / tr(b^-1) (det b = 1)")
+    rec.expect(system.momentum, system.momentum_target, "(d1): rho d_t U = S d_zeta b_xz + rho G_x")
+    Bs = sp.zeros(3, 3)
+    for name, i, j in B_COMPONENTS:
+        Bs[i, j] = Bs[j, i] = sp.Symbol(f"b_{name[1:]}")
+    Ls = L.subs(system.Up, sp.Symbol("d_zeta U"))
+    shown = Ls * Bs + Bs * Ls.T + sy.nu * (sy.K * sp.eye(3) - Bs)
+    for name, i, j in B_COMPONENTS:
+        rec.show(f"d_t b_{name[1:]}", shown[i, j])
+    P, K, s = steady_polynomial()
+    rec.show("steady yield flow (b_zz = b_yy = K, s = sigma_xz/S)", sp.Eq(P, 0))
+    rec.expect(P, K**3 + K * s**2 - 1, "the 3-D counterpart of (z4): alpha3 = -log K")
+    rec.note("b_yy and b_zz share the rate nu (K - b): sigma_yy = sigma_zz, N2 = 0")
+
+
 if __name__ == "__main__":
     raise SystemExit(topic.main())

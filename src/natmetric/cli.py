@@ -162,21 +162,44 @@ def cmd_derive(args: argparse.Namespace) -> int:
     return 0
 
 
+def _case_arguments(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """The flags of one slope case (shared by `slope` and `slope3d`)."""
+    p.add_argument("--h", type=float, required=required, help="H / l0")
+    p.add_argument("--forcing", type=float, required=required, help="rho G_x H / S")
+    p.add_argument("--yield", dest="yield_", type=float, required=required, help="sigma_Y / S")
+    p.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
+    p.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
+    p.add_argument(
+        "--cells",
+        type=int,
+        default=None,
+        help="cells across the layer (default: dz ~ 0.025 l0, 50 to 200 cells)",
+    )
+    p.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
+    p.add_argument(
+        "--omega",
+        type=float,
+        default=0.0,
+        help="0: tilted slope; > 0: layer shaken at this angular frequency (1/tau0) "
+        "with --forcing the amplitude rho A omega^2 H / S",
+    )
+
+
+def _case_from(args: argparse.Namespace, **override):
+    from natmetric.slope_flow import SlopeCase
+
+    kw = dict(h=args.h, forcing=args.forcing, yield_=args.yield_, t_star=args.t_star,
+              t_end=args.t_end, cells=args.cells, cfl=args.cfl, omega=args.omega)  # fmt: skip
+    kw.update(override)
+    return SlopeCase(**kw)
+
+
 def cmd_slope(args: argparse.Namespace) -> int:
     import json
 
-    from natmetric.slope_flow import SlopeCase, run_slope
+    from natmetric.slope_flow import run_slope
 
-    case = SlopeCase(
-        h=args.h,
-        forcing=args.forcing,
-        yield_=args.yield_,
-        t_star=args.t_star,
-        t_end=args.t_end,
-        cells=args.cells,
-        cfl=args.cfl,
-        omega=args.omega,
-    )
+    case = _case_from(args)
     if args.plot:
         _require_matplotlib()
     early = tuple(t for t in (5, 10, 25, 50) if t < case.t_end)
@@ -193,6 +216,44 @@ def cmd_slope(args: argparse.Namespace) -> int:
         for key, value in summary.items():
             print(f"{key:>20}: {value}")
     return 0
+
+
+def cmd_slope3d(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.slope3d_flow import run_slope3d, table
+
+    if args.plot:
+        _require_matplotlib()
+    if args.table:
+        rows = table(lambda f, y: _case_from(args, forcing=f, yield_=y))
+        if args.plot:
+            from natmetric.figures import fig_3d
+
+            fig_3d(rows, args.plot)
+        if args.json:
+            print(json.dumps(rows))
+        else:
+            keys = ("yield", "x", "n1_residual_wall", "n2_residual_wall", "alpha3_wall_forced",
+                    "alpha3_steady", "alpha2_wall_forced", "alpha3_wall_residual",
+                    "alpha2_wall_residual", "n1_2d_wall")  # fmt: skip
+            print(" ".join(f"{k:>20}" for k in keys))
+            for r in rows:
+                print(" ".join(f"{_fmt(r[k]):>20}" for k in keys))
+        return 0
+    if args.forcing is None or args.yield_ is None:
+        raise NatmetricInputError("--forcing and --yield are required (or use --table)")
+    summary = run_slope3d(_case_from(args)).summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>22}: {value}")
+    return 0
+
+
+def _fmt(v) -> str:
+    return "null" if v is None else f"{v:.6g}"
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -330,28 +391,18 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_derive)
 
     sl = sub.add_parser("slope", help="integrate one slope-flow case (section IV)")
-    sl.add_argument("--h", type=float, required=True, help="H / l0")
-    sl.add_argument("--forcing", type=float, required=True, help="rho G_x H / S")
-    sl.add_argument("--yield", dest="yield_", type=float, required=True, help="sigma_Y / S")
-    sl.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
-    sl.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
-    sl.add_argument(
-        "--cells",
-        type=int,
-        default=None,
-        help="cells across the layer (default: dz ~ 0.025 l0, 50 to 200 cells)",
-    )
-    sl.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
-    sl.add_argument(
-        "--omega",
-        type=float,
-        default=0.0,
-        help="0: tilted slope; > 0: layer shaken at this angular frequency (1/tau0) "
-        "with --forcing the amplitude rho A omega^2 H / S",
-    )
+    _case_arguments(sl)
     sl.add_argument("--json", action="store_true", help="print one JSON object")
     sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
     sl.set_defaults(func=cmd_slope)
+
+    s3 = sub.add_parser("slope3d", help="the 3-D slope: residual normal-stress differences")
+    _case_arguments(s3, required=False)
+    s3.set_defaults(h=2.0)
+    s3.add_argument("--table", action="store_true", help="sweep forcing and yield (figure data)")
+    s3.add_argument("--json", action="store_true", help="print one JSON object (--table: a list)")
+    s3.add_argument("--plot", metavar="FILE", help="with --table: draw the figure to FILE")
+    s3.set_defaults(func=cmd_slope3d)
 
     sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
     sw.add_argument(

@@ -42,9 +42,11 @@ def targets() -> list[Target]:
     from natmetric.scenes.shear import kernel_spec as shear_spec
     from natmetric.scenes.shear import stress_kernel_spec
     from natmetric.scenes.slope import kernel_spec as slope_spec
+    from natmetric.scenes.slope3d import kernel_spec as slope3d_spec
 
     return [
         Target("slope_kernel", slope_spec),
+        Target("slope3d_kernel", slope3d_spec),
         Target("shear_kernel", shear_spec),
         Target("shear_stress_kernel", stress_kernel_spec),
         Target("brick_bingham_kernel", bingham_spec),
@@ -116,6 +118,7 @@ def render(spec: KernelSpec) -> str:
         f"NAME = {spec.name!r}",
         f"FIELDS = {spec.fields!r}",
         f"PARAMS = {spec.params!r}",
+        f"INITIAL = {spec.rest_state()!r}",
         f"SOURCE_SHA256 = {spec.digest()!r}",
         "",
         "",

@@ -35,6 +35,8 @@ class KernelSpec:
     budget: tuple[tuple[str, sp.Expr, str], ...] = ()
     #: where the spec is built (for the generated header); default natmetric.scenes.<name>
     source: str = ""
+    #: the field values at rest (the initial state); empty: all zero
+    initial: tuple[float, ...] = ()
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -55,7 +57,13 @@ class KernelSpec:
         for name, expr, kind in self.budget:
             h.update(f"{name}:{kind}".encode())
             h.update(sp.srepr(expr).encode())
+        if self.initial:
+            h.update(repr(self.initial).encode())
         return h.hexdigest()
+
+    def rest_state(self) -> tuple[float, ...]:
+        """The field values at rest: ``initial``, or zeros."""
+        return self.initial or (0.0,) * len(self.fields)
 
 
 def checked_rewrite(

@@ -145,20 +145,36 @@ def _flag(name: str) -> str:
     return "--" + name.rstrip("_").replace("_", "-")
 
 
-@cache
-def _kernel(schedule: str = "step"):
-    """The generated slope kernel and its compiled integrator for a forcing schedule
-    ("step": on until T*; "sine": sin(omega t) until T*), compiled here once."""
-    from natmetric.generated import slope_kernel as k
+@dataclass(frozen=True)
+class Column:
+    """A generated column kernel (the 2-D or the 3-D slope) compiled for one forcing
+    schedule, with its boundary fields: U = 0 at the wall (BC1) and the shear stress
+    zero at the free surface (BC2)."""
 
+    kernel: object  # the generated module
+    integrate: object
+    kinds: np.ndarray
+    wall_field: int
+    surface_field: int
+
+
+@cache
+def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "sigma") -> Column:
+    """The generated ``module`` and its compiled integrator for a forcing schedule
+    ("step": on until T*; "sine": sin(omega t) until T*), compiled here once;
+    ``shear`` names the field that vanishes at the free surface."""
+    import importlib
+
+    k = importlib.import_module(f"natmetric.generated.{module}")
     fn = {"step": step_schedule, "sine": sine_schedule}[schedule]
     integrate = make_integrator(k.rates_into, k.wave_speed, k.budget_into, fn)
     kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
+    col = Column(k, integrate, kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
     # a tiny run compiles everything, so that wall_seconds measures integration only
+    nf = len(k.FIELDS)
     _call(
-        integrate,
-        kinds,
-        np.zeros((3, 9)),
+        col,
+        np.tile(np.array(k.INITIAL)[:, None], (1, 9)),
         0.1,
         0.05,
         2,
@@ -168,30 +184,21 @@ def _kernel(schedule: str = "step"):
         1,
         np.zeros((2, 3)),
         np.zeros(0, dtype=np.int64),
-        np.zeros((0, 3, 9)),
+        np.zeros((0, nf, 9)),
     )
-    return k, integrate, kinds
+    return col
 
 
-def _call(
-    integrate,
-    kinds,
-    q,
-    dz,
-    dt,
-    n_steps,
-    p_on,
-    p_off,
-    sched,
-    sample_every,
-    history,
-    snap_steps,
-    snaps,
-):
-    """One integration with the slope's boundary conditions: U = 0 at the wall (BC1,
-    field 2 at node 0) and sigma~ = 0 at the free surface (BC2, field 1 at node N)."""
-    budget = np.zeros(len(kinds))
-    status, done = integrate(
+def _kernel(schedule: str = "step"):
+    """The 2-D slope's generated module, integrator and budget kinds."""
+    col = column(schedule)
+    return col.kernel, col.integrate, col.kinds
+
+
+def _call(col: Column, q, dz, dt, n_steps, p_on, p_off, sched, sample_every, history, *snap):
+    """One integration with the slope's boundary conditions (see :class:`Column`)."""
+    budget = np.zeros(len(col.kinds))
+    status, done = col.integrate(
         q,
         dz,
         dt,
@@ -199,17 +206,16 @@ def _call(
         p_on,
         p_off,
         sched,
-        2,
+        col.wall_field,
         0.0,
-        1,
+        col.surface_field,
         0.0,
         sample_every,
         0,
         history,
-        snap_steps,
-        snaps,
+        *snap,
         RUNAWAY_LIMIT,
-        kinds,
+        col.kinds,
         budget,
     )
     return status, done, budget
@@ -313,49 +319,80 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
     return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
 
 
-def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
-    """Integrate one case and compute its observables."""
-    shaken = case.omega > 0
-    k, integrate, kinds = _kernel("sine" if shaken else "step")
+@dataclass
+class ColumnRun:
+    """The raw output of one column integration (shared by the 2-D and 3-D slopes)."""
+
+    status: int
+    steps: int
+    dt: float
+    dz: float
+    p_on: np.ndarray
+    times: np.ndarray  # sample times (finite samples only)
+    history: np.ndarray  # [row, sample]: max of field 0, field 0 at the wall, fields at the top
+    snapshot_times: np.ndarray
+    snapshots: np.ndarray  # [k, field, node]
+    budget: np.ndarray
+    wall_seconds: float
+
+    @property
+    def ok(self) -> bool:
+        return self.status == OK
+
+
+def integrate_column(case: SlopeCase, col: Column, snapshot_times=()) -> ColumnRun:
+    """Integrate one case from rest on the case's grid; snapshots at ``snapshot_times``,
+    3T*/4 and t_end.  The step: CFL number times dz (the wave speed is 1 at rest)."""
     n = case.cells
     dz = case.h / n
-    dt = case.cfl * dz  # the wave speed is e^{-alpha/2} = 1 at alpha = 0
+    dt = case.cfl * dz
     n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
     dt = case.t_end / n_steps
     t_off = round(case.t_star / dt) * dt  # the switch-off on the time grid
     sched = np.array([t_off, case.omega])
     sample_every = max(1, round(SAMPLE_INTERVAL / dt))
-    t_window = 0.75 * case.t_star
-    wanted = sorted({*snapshot_times, t_window, case.t_end})
+    wanted = sorted({*snapshot_times, 0.75 * case.t_star, case.t_end})
     snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
-    snaps = np.full((len(wanted), 3, n + 1), np.nan)
-    # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
-    history = np.full((5, n_steps // sample_every + 1), np.nan)
-    q = np.zeros((3, n + 1))
+    nf = len(col.kernel.FIELDS)
+    snaps = np.full((len(wanted), nf, n + 1), np.nan)
+    history = np.full((2 + nf, n_steps // sample_every + 1), np.nan)
+    q = np.tile(np.array(col.kernel.INITIAL, dtype=float)[:, None], (1, n + 1))
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
     t0 = time.perf_counter()
-    status, done, budget = _call(
-        integrate,
-        kinds,
-        q,
-        dz,
-        dt,
-        n_steps,
-        p_on,
-        p_off,
-        sched,
-        sample_every,
-        history,
-        snap_steps,
-        snaps,
-    )
+    args = (q, dz, dt, n_steps, p_on, p_off, sched, sample_every, history, snap_steps, snaps)
+    status, done, budget = _call(col, *args)
     wall = time.perf_counter() - t0
     times = np.arange(history.shape[1]) * sample_every * dt
-    ok = status == OK
     valid = np.isfinite(history[0])
-    times, amax, awall = times[valid], history[0, valid], history[1, valid]
-    u_top = history[4, valid]
+    return ColumnRun(
+        status,
+        int(done),
+        dt,
+        dz,
+        p_on,
+        times[valid],
+        history[:, valid],
+        np.array(wanted),
+        snaps,
+        budget,
+        wall,
+    )
+
+
+def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
+    """Integrate one case and compute its observables."""
+    shaken = case.omega > 0
+    col = column("sine" if shaken else "step")
+    k = col.kernel
+    run = integrate_column(case, col, snapshot_times)
+    n, dt, t_window = case.cells, run.dt, 0.75 * case.t_star
+    snaps, p_on, budget = run.snapshots, run.p_on, run.budget
+    wanted = list(run.snapshot_times)
+    ok = run.ok
+    # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
+    times, amax, awall = run.times, run.history[0], run.history[1]
+    u_top = run.history[2 + col.wall_field]
     forced = _window_stats(times, amax, 0.5 * case.t_star, t_window)
     forced_wall = _window_stats(times, awall, 0.5 * case.t_star, t_window)
     forced_u = _window_stats(times, u_top, 0.5 * case.t_star, t_window)
@@ -384,7 +421,7 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         regime = regime_of(case.forcing, case.yield_)
     return SlopeResult(
         case=case,
-        status=STATUS[status],
+        status=STATUS[run.status],
         regime=regime,
         alpha_max_forced=forced[0] if ok else None,
         forced_spread=forced[1] if ok else None,
@@ -399,8 +436,8 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         alpha_max_steady=amax_steady,
         cells=n,
         dt=dt,
-        steps=int(done),
-        wall_seconds=wall,
+        steps=run.steps,
+        wall_seconds=run.wall_seconds,
         times=times,
         alpha_max=amax,
         zeta=zeta,

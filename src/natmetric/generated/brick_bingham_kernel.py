@@ -18,6 +18,7 @@ from natmetric.jit import njit
 NAME = 'brick_bingham'
 FIELDS = ('x', 'v', 'x_nat', 'theta')
 PARAMS = ('tilt_rate', 'kappa', 'mu', 'T_Y')
+INITIAL = (0.0, 0.0, 0.0, 0.0)
 SOURCE_SHA256 = 'ebdeac5306b16350cd467c9993fd7ed78ab79295b56591bf718048afa9867c8e'
 
 

@@ -18,6 +18,7 @@ from natmetric.jit import njit
 NAME = 'brick_unified'
 FIELDS = ('x', 'v', 'theta')
 PARAMS = ('tilt_rate', 'c', 'mu_s', 'v_eps')
+INITIAL = (0.0, 0.0, 0.0)
 SOURCE_SHA256 = '6c92aa196f40150b40f3df4023d1577cbe4885613d1fb225be77ac37eea797d3'
 
 

@@ -18,6 +18,7 @@ from natmetric.jit import njit
 NAME = 'shear'
 FIELDS = ('alpha', 'sigma')
 PARAMS = ('shear_rate', 'yield_stress')
+INITIAL = (0.0, 0.0)
 SOURCE_SHA256 = '5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19'
 
 

@@ -18,6 +18,7 @@ from natmetric.jit import njit
 NAME = 'shear_stress'
 FIELDS = ('alpha',)
 PARAMS = ('stress', 'yield_stress')
+INITIAL = (0.0,)
 SOURCE_SHA256 = '5efc7847e8448e52f66f2c46d7ae8c97672c2a8d5686c591ed6d87ead0feee8f'
 
 

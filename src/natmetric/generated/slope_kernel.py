@@ -20,6 +20,7 @@ from natmetric.jit import njit
 NAME = 'slope'
 FIELDS = ('alpha', 'sigma', 'U')
 PARAMS = ('body_force', 'yield_stress')
+INITIAL = (0.0, 0.0, 0.0)
 SOURCE_SHA256 = '3a11cf42323ab755995d4cf7058232c086e2caa602094f4369a36984e2a01f09'
 
 
