@@ -175,11 +175,6 @@ def run_slope3d(case: SlopeCase, compare_2d: bool = True) -> Slope3DResult:
     )
 
 
-def relative(a: float | None, b: float | None) -> float | None:
-    """a / b - 1, or None."""
-    return None if a is None or b is None or b == 0 or not math.isfinite(a) else a / b - 1
-
-
 #: The --table grid: sigma_Y/S and x = rho G_x H / sigma_Y (elastic, unsteady, yield flow).
 TABLE_YIELDS = (0.1, 0.2, 0.3)
 TABLE_X = (0.4, 0.6, 0.8, 1.1, 1.3, 1.6, 2.0, 2.4)

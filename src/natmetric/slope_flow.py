@@ -189,12 +189,6 @@ def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "s
     return col
 
 
-def _kernel(schedule: str = "step"):
-    """The 2-D slope's generated module, integrator and budget kinds."""
-    col = column(schedule)
-    return col.kernel, col.integrate, col.kinds
-
-
 def _call(col: Column, q, dz, dt, n_steps, p_on, p_off, sched, sample_every, history, *snap):
     """One integration with the slope's boundary conditions (see :class:`Column`)."""
     budget = np.zeros(len(col.kinds))
