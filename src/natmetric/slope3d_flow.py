@@ -26,12 +26,12 @@ import numpy as np
 
 from natmetric.slope_flow import (
     SlopeCase,
-    _finite,
     _window_stats,
     column,
     integrate_column,
     regime_of,
     run_slope,
+    summarize,
 )
 from natmetric.solver import STATUS
 
@@ -110,12 +110,7 @@ class Slope3DResult:
 
     def summary(self) -> dict:
         """The JSON fields of `natmetric slope3d --json`."""
-        from dataclasses import asdict
-
-        out = {"case": {k.rstrip("_"): v for k, v in asdict(self.case).items()}}
-        out.update({k: _finite(getattr(self, k)) for k in SUMMARY_FIELDS})
-        out["energy"] = {k: _finite(v) for k, v in self.energy.items()}
-        return out
+        return summarize(self, SUMMARY_FIELDS)
 
 
 def run_slope3d(case: SlopeCase, compare_2d: bool = True) -> Slope3DResult:

@@ -256,11 +256,15 @@ class SlopeResult:
 
     def summary(self) -> dict:
         """The JSON fields of `natmetric slope --json`."""
-        keys = SUMMARY_FIELDS
-        out = {"case": {k.rstrip("_"): v for k, v in asdict(self.case).items()}}
-        out.update({k: _finite(getattr(self, k)) for k in keys})
-        out["energy"] = {k: _finite(v) for k, v in self.energy.items()}
-        return out
+        return summarize(self, SUMMARY_FIELDS)
+
+
+def summarize(result, fields: tuple[str, ...]) -> dict:
+    """A run's JSON object: its case, ``fields`` and energy budget, non-finite as None."""
+    out = {"case": {k.rstrip("_"): v for k, v in asdict(result.case).items()}}
+    out.update({k: _finite(getattr(result, k)) for k in fields})
+    out["energy"] = {k: _finite(v) for k, v in result.energy.items()}
+    return out
 
 
 def _finite(v):
