@@ -22,7 +22,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from natmetric.kernel_spec import KernelSpec
 
 GENERATED_DIR = Path(__file__).parent / "generated"
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 
 
 @dataclass(frozen=True)
@@ -94,6 +94,42 @@ def characteristic_speed(spec: KernelSpec) -> sp.Expr:
     return nonzero[0] if len(set(nonzero)) == 1 or len(nonzero) == 1 else sp.Max(*nonzero)
 
 
+def _interior(spec: KernelSpec) -> list[str]:
+    """``interior(q, half, new, dz, dt, p)``: both Richtmyer stages at the midpoints
+    and interior nodes (natmetric.solver), the fields unrolled into scalars so the
+    inner loops hold no small arrays; only for scenes with d/dzeta terms."""
+    d_syms = {spec.symbol(f"d_{f}") for f in spec.fields}
+    if not any(r.free_symbols & d_syms for r in spec.rates):
+        return []
+    fs = spec.fields
+    rows = [f"    q_{f}, h_{f}, n_{f} = q[{k}], half[{k}], new[{k}]" for k, f in enumerate(fs)]
+    pars = [f"p[{k}]" for k in range(len(spec.params))]
+
+    def stage(src: str, lo: str, hi: str, dst: str, base: str, fac: str) -> list[str]:
+        mids = [f"        m_{f} = 0.5 * ({src}_{f}[{lo}] + {src}_{f}[{hi}])" for f in fs]
+        grads = [f"({src}_{f}[{hi}] - {src}_{f}[{lo}]) / dz" for f in fs]
+        call = ", ".join([f"m_{f}" for f in fs] + grads + pars)
+        outs = [
+            f"        {dst}_{f}[j] = {base.format(f=f)} + {fac} * r[{k}]" for k, f in enumerate(fs)
+        ]
+        return [*mids, f"        r = rates({call})", *outs]
+
+    return [
+        "",
+        "",
+        "@njit",
+        "def interior(q, half, new, dz, dt, p):",
+        '    """Richtmyer\'s half step at the midpoints and full step at the interior',
+        '    nodes, fields unrolled (natmetric.solver closes the boundary nodes)."""',
+        "    nn = q.shape[1]",
+        *rows,
+        "    for j in range(nn - 1):",
+        *stage("q", "j", "j + 1", "h", "m_{f}", "0.5 * dt"),
+        "    for j in range(1, nn - 1):",
+        *stage("h", "j - 1", "j", "n", "q_{f}[j]", "dt"),
+    ]
+
+
 def render(spec: KernelSpec) -> str:
     """The full text of the generated module for ``spec``."""
     args = ", ".join(spec.arguments())
@@ -144,6 +180,7 @@ def render(spec: KernelSpec) -> str:
         f"    r = rates({call})",
     ]
     lines += [f"    out[{k}] = r[{k}]" for k in range(nf)]
+    lines += _interior(spec)
     lines += [
         "",
         "",

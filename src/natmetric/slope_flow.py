@@ -56,6 +56,8 @@ SUMMARY_FIELDS = (
     "cells",
     "dt",
     "steps",
+    "settled_at",
+    "frozen_at",
     "wall_seconds",
 )
 
@@ -167,7 +169,9 @@ def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "s
 
     k = importlib.import_module(f"natmetric.generated.{module}")
     fn = {"step": step_schedule, "sine": sine_schedule}[schedule]
-    integrate = make_integrator(k.rates_into, k.wave_speed, k.budget_into, fn)
+    integrate = make_integrator(
+        k.rates_into, k.wave_speed, k.budget_into, fn, getattr(k, "interior", None)
+    )
     kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
     col = Column(k, integrate, kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
     # a tiny run compiles everything, so that wall_seconds measures integration only
@@ -177,6 +181,7 @@ def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "s
         np.tile(np.array(k.INITIAL)[:, None], (1, 9)),
         0.1,
         0.05,
+        0,
         2,
         np.zeros(2),
         np.zeros(2),
@@ -185,17 +190,21 @@ def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "s
         np.zeros((2, 3)),
         np.zeros(0, dtype=np.int64),
         np.zeros((0, nf, 9)),
+        budget=np.zeros(len(kinds)),
     )
     return col
 
 
-def _call(col: Column, q, dz, dt, n_steps, p_on, p_off, sched, sample_every, history, *snap):
-    """One integration with the slope's boundary conditions (see :class:`Column`)."""
-    budget = np.zeros(len(col.kinds))
+def _call(
+    col: Column, q, dz, dt, n0, n_steps, p_on, p_off, sched, sample_every, history, *snap, budget
+):
+    """Steps n0 .. n0 + n_steps with the slope's boundary conditions (see :class:`Column`);
+    adds to ``budget`` (empty: no energy densities)."""
     status, done = col.integrate(
         q,
         dz,
         dt,
+        n0,
         n_steps,
         p_on,
         p_off,
@@ -209,10 +218,10 @@ def _call(col: Column, q, dz, dt, n_steps, p_on, p_off, sched, sample_every, his
         history,
         *snap,
         RUNAWAY_LIMIT,
-        col.kinds,
+        col.kinds[: len(budget)],
         budget,
     )
-    return status, done, budget
+    return status, done
 
 
 @dataclass
@@ -244,6 +253,10 @@ class SlopeResult:
     dt: float
     steps: int
     wall_seconds: float
+    #: early stopping (``settle=True``): when the forced flow was found steady and
+    #: when alpha was found frozen after the switch-off (None: ran the full time)
+    settled_at: float | None
+    frozen_at: float | None
     times: np.ndarray = field(repr=False)
     alpha_max: np.ndarray = field(repr=False)
     zeta: np.ndarray = field(repr=False)
@@ -317,6 +330,24 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
     return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
 
 
+#: Early stopping (``settle=True``, the sweep's default): during the forcing, once the
+#: max of alpha, alpha at the wall and U(H) each vary by at most SETTLE_TOLERANCE of
+#: their mean over the last settle window, the flow is steady and the run jumps to the
+#: switch-off; after it, once alpha (max and wall) has not changed at all over the
+#: window (nu = 0 everywhere), alpha is frozen and the run stops.  The window is
+#: SETTLE_WINDOW tau0 or SETTLE_PERIODS periods 4H of the layer's slowest elastic wave,
+#: whichever is longer; the run is checked every SETTLE_CHUNK tau0.
+SETTLE_TOLERANCE = 1e-4
+SETTLE_WINDOW = 20.0
+SETTLE_PERIODS = 2.0
+SETTLE_CHUNK = 5.0
+
+
+def settle_window(case: SlopeCase) -> float:
+    """The window (tau0) over which a run must be settled before it is cut short."""
+    return max(SETTLE_WINDOW, SETTLE_PERIODS * 4.0 * case.h)
+
+
 @dataclass
 class ColumnRun:
     """The raw output of one column integration (shared by the 2-D and 3-D slopes)."""
@@ -332,36 +363,69 @@ class ColumnRun:
     snapshots: np.ndarray  # [k, field, node]
     budget: np.ndarray
     wall_seconds: float
+    #: early stopping: the time the forced flow was found steady (the run then jumped
+    #: to the switch-off) and the time alpha was found frozen after it (the run stopped)
+    settled_at: float | None = None
+    frozen_at: float | None = None
 
     @property
     def ok(self) -> bool:
         return self.status == OK
 
 
-def integrate_column(case: SlopeCase, col: Column, snapshot_times=()) -> ColumnRun:
+def _settled(times, rows, t_now: float, window: float, tol: float) -> bool:
+    """Every row of ``rows`` varies by at most ``tol`` of its mean over [t_now - window, t_now]."""
+    sel = times >= t_now - window - 1e-9
+    if times.size == 0 or times[0] > t_now - window + 1e-9:
+        return False  # the window is not covered yet
+    for v in rows:
+        w = v[sel]
+        if w.max() - w.min() > tol * abs(w.mean()):
+            return False
+    return True
+
+
+def integrate_column(
+    case: SlopeCase,
+    col: Column,
+    snapshot_times=(),
+    settle: bool = False,
+    energy: bool = True,
+) -> ColumnRun:
     """Integrate one case from rest on the case's grid; snapshots at ``snapshot_times``,
-    3T*/4 and t_end.  The step: CFL number times dz (the wave speed is 1 at rest)."""
+    3T*/4 and t_end.  The step: CFL number times dz (the wave speed is 1 at rest).
+
+    ``settle``: stop early once the observables have settled (see SETTLE_TOLERANCE);
+    snapshots in the part skipped are the settled state.  ``energy``: integrate the
+    energy budget (over the steps actually taken)."""
     n = case.cells
     dz = case.h / n
     dt = case.cfl * dz
     n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
     dt = case.t_end / n_steps
-    t_off = round(case.t_star / dt) * dt  # the switch-off on the time grid
-    sched = np.array([t_off, case.omega])
+    n_off = round(case.t_star / dt)  # the switch-off on the time grid
+    sched = np.array([n_off * dt, case.omega])
     sample_every = max(1, round(SAMPLE_INTERVAL / dt))
     wanted = sorted({*snapshot_times, 0.75 * case.t_star, case.t_end})
     snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
     nf = len(col.kernel.FIELDS)
     snaps = np.full((len(wanted), nf, n + 1), np.nan)
     history = np.full((2 + nf, n_steps // sample_every + 1), np.nan)
+    times = np.arange(history.shape[1]) * sample_every * dt
     q = np.tile(np.array(col.kernel.INITIAL, dtype=float)[:, None], (1, n + 1))
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
+    budget = np.zeros(len(col.kinds) if energy else 0)
+    fixed = (p_on, p_off, sched, sample_every, history, snap_steps, snaps)
     t0 = time.perf_counter()
-    args = (q, dz, dt, n_steps, p_on, p_off, sched, sample_every, history, snap_steps, snaps)
-    status, done, budget = _call(col, *args)
+    if not settle:
+        status, done = _call(col, q, dz, dt, 0, n_steps, *fixed, budget=budget)
+        settled_at = frozen_at = None
+    else:
+        status, done, settled_at, frozen_at = _settling(
+            case, col, q, dz, dt, n_steps, n_off, fixed, budget, times
+        )
     wall = time.perf_counter() - t0
-    times = np.arange(history.shape[1]) * sample_every * dt
     valid = np.isfinite(history[0])
     return ColumnRun(
         status,
@@ -375,15 +439,63 @@ def integrate_column(case: SlopeCase, col: Column, snapshot_times=()) -> ColumnR
         snaps,
         budget,
         wall,
+        settled_at,
+        frozen_at,
     )
 
 
-def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeResult:
-    """Integrate one case and compute its observables."""
+def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
+    """The chunked integration behind ``integrate_column(settle=True)``."""
+    _, _, _, sample_every, history, snap_steps, snaps = fixed
+    window = settle_window(case)
+    chunk = sample_every * max(1, round(SETTLE_CHUNK / (sample_every * dt)))
+    u_row = 2 + col.wall_field
+    n, done, settled_at, frozen_at = 0, 0, None, None
+    status = OK
+    while n < n_steps:
+        end = min(n_steps, n + chunk, n_off if n < n_off else n_steps)
+        status, k = _call(col, q, dz, dt, n, end - n, *fixed, budget=budget)
+        done += k
+        n = end
+        if status != OK:
+            break
+        t_now = n * dt
+        sel = slice(0, n // sample_every + 1)
+        t, hist = times[sel], history[:, sel]
+        keep = np.isfinite(hist[0])
+        t, hist = t[keep], hist[:, keep]
+        if n < n_off and settled_at is None:
+            if _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE):
+                settled_at = t_now
+                skipped = (snap_steps > n) & (snap_steps < n_off)
+                snaps[skipped] = q
+                n = n_off
+        elif (
+            n_off <= n < n_steps
+            and t_now - window >= n_off * dt - 1e-9
+            and _settled(t, (hist[0], hist[1]), t_now, window, 0.0)
+        ):
+            frozen_at = t_now
+            snaps[snap_steps > n] = q
+            break
+    return status, done, settled_at, frozen_at
+
+
+def run_slope(
+    case: SlopeCase,
+    snapshot_times: tuple[float, ...] = (),
+    settle: bool = False,
+    energy: bool = True,
+) -> SlopeResult:
+    """Integrate one case and compute its observables.
+
+    ``settle``: stop early once settled (see :func:`integrate_column`); then the
+    forced observables are taken over the settle window before the jump (instead of
+    T*/2 .. 3T*/4) and the residual ones over the window before the stop."""
     shaken = case.omega > 0
     col = column("sine" if shaken else "step")
     k = col.kernel
-    run = integrate_column(case, col, snapshot_times)
+    run = integrate_column(case, col, snapshot_times, settle=settle, energy=energy)
     n, dt, t_window = case.cells, run.dt, 0.75 * case.t_star
     snaps, p_on, budget = run.snapshots, run.p_on, run.budget
     wanted = list(run.snapshot_times)
@@ -391,11 +503,16 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
     # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
     times, amax, awall = run.times, run.history[0], run.history[1]
     u_top = run.history[2 + col.wall_field]
-    forced = _window_stats(times, amax, 0.5 * case.t_star, t_window)
-    forced_wall = _window_stats(times, awall, 0.5 * case.t_star, t_window)
-    forced_u = _window_stats(times, u_top, 0.5 * case.t_star, t_window)
-    resid_t0 = case.t_end - 0.25 * (case.t_end - case.t_star)
-    resid = _window_stats(times, amax, resid_t0, case.t_end)
+    f0, f1 = 0.5 * case.t_star, t_window
+    if run.settled_at is not None and run.settled_at < t_window:
+        f0, f1 = run.settled_at - settle_window(case), run.settled_at
+    forced = _window_stats(times, amax, f0, f1)
+    forced_wall = _window_stats(times, awall, f0, f1)
+    forced_u = _window_stats(times, u_top, f0, f1)
+    r0, r1 = case.t_end - 0.25 * (case.t_end - case.t_star), case.t_end
+    if run.frozen_at is not None:
+        r0, r1 = run.frozen_at - settle_window(case), run.frozen_at
+    resid = _window_stats(times, amax, r0, r1)
     zeta = np.linspace(0.0, case.h, n + 1)
     y_height = None
     k_w = wanted.index(t_window)
@@ -406,8 +523,9 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         frozen = np.nonzero(nu == 0)[0]
         if (nu > 0).any() and frozen.size:
             y_height = float(zeta[frozen[0]])
-    energy = dict(zip(k.BUDGET, (float(b) for b in budget), strict=True)) if ok else {}
-    if energy:
+    energy = {}
+    if ok and budget.size:
+        energy = dict(zip(k.BUDGET, (float(b) for b in budget), strict=True))
         stored = energy["kinetic"] + energy["elastic"]
         energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
     zY, amax_steady = steady_prediction(case) if not shaken else (None, None)
@@ -436,6 +554,8 @@ def run_slope(case: SlopeCase, snapshot_times: tuple[float, ...] = ()) -> SlopeR
         dt=dt,
         steps=run.steps,
         wall_seconds=run.wall_seconds,
+        settled_at=run.settled_at,
+        frozen_at=run.frozen_at,
         times=times,
         alpha_max=amax,
         zeta=zeta,

@@ -21,7 +21,10 @@ fields at the ends follow from the kernel.  Tested by the steady state (z1),
 
 Stops cleanly, never returning NaN: a non-finite value, a field beyond
 ``limit`` (runaway) or a local Courant number above 1 ends the run with a
-status code.
+status code (checked every CHECK_EVERY steps and at the end).  A run can be
+continued: ``n0`` is the number of steps already done, so that the forcing
+schedule sees the right time (the sweep integrates in chunks and stops a case
+once its observables have settled).
 """
 
 from __future__ import annotations
@@ -37,6 +40,10 @@ STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: 
 
 #: Richtmyer's scheme is stable for Courant numbers up to 1.
 CFL_LIMIT = 1.0
+#: Steps between the checks for non-finite values, runaway and the Courant number
+#: (each costs as much as a third of a step; an instability or a NaN that starts
+#: between two checks is caught at the next, a few steps later, before any output).
+CHECK_EVERY = 8
 
 
 @njit
@@ -51,23 +58,29 @@ def sine_schedule(t, s):
     return math.sin(s[1] * t) if t < s[0] else 0.0
 
 
-def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule):
+def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule, interior=None):
     """Compile an integrator for one generated kernel.
 
     ``wave_speed(q, p)`` is the largest characteristic speed at a node (for the
     Courant check); ``budget_into(q, p, out)`` gives energy densities at a
     node; ``schedule(t, s)`` is the forcing factor f(t): each step uses the
-    parameters p_off + f(t_mid) (p_on - p_off) at its midpoint time.  Returns
-    ``integrate(q, dz, dt, n_steps, p_on, p_off, s,
+    parameters p_off + f(t_mid) (p_on - p_off) at its midpoint time;
+    ``interior(q, half, new, dz, dt, p)``, the generated modules' unrolled
+    midpoint and interior stages (without it, a loop over the fields calling
+    ``rates_into`` does the same, about half as fast).  Returns
+    ``integrate(q, dz, dt, n0, n_steps, p_on, p_off, s,
     lo_field, lo_value, hi_field, hi_value, sample_every, watch, history,
     snap_steps, snaps, limit, kinds, budget) -> (status, steps_done)``, which
     updates ``q[field, node]`` in place, records the max over nodes of field
     ``watch`` in ``history[0]`` and its value at node 0 in ``history[1]`` (and, if
-    history has more rows, field f at the last node in ``history[2 + f]``) every
-    ``sample_every`` steps, copies q into
-    ``snaps[k]`` at step ``snap_steps[k]`` and fills ``budget``: the depth
-    integral (trapezoid) of each density, integrated in time (trapezoid) where
-    ``kinds`` is 1 ("rate") and taken at the last step where it is 0 ("state").
+    history has more rows, field f at the last node in ``history[2 + f]``) at
+    every step that is a multiple of ``sample_every`` (column step // sample_every),
+    copies q into ``snaps[k]`` at step ``snap_steps[k]`` and updates ``budget``: the depth
+    integral (trapezoid) of each density, integrated in time (trapezoid) and
+    added where ``kinds`` is 1 ("rate"), taken at the last step where it is 0
+    ("state"); an empty ``budget`` skips the energy densities.  Steps count
+    from n0 (sample and snapshot steps too): the forcing at step n is taken at
+    time (n0 + n + 1/2) dt.
     """
 
     @njit
@@ -92,9 +105,9 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
                 out[f] = (3.0 * q[f, j] - 4.0 * q[f, j - 1] + q[f, j - 2]) / (2.0 * dz)
 
     @njit
-    def step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf):
+    def generic_interior(q, half, new, dz, dt, p):
         nf, nn = q.shape
-        mid, dq, r, qt = buf[0], buf[1], buf[2], buf[3]
+        mid, dq, r = np.empty(nf), np.empty(nf), np.empty(nf)
         for j in range(nn - 1):  # half step at midpoints
             for f in range(nf):
                 mid[f] = 0.5 * (q[f, j] + q[f, j + 1])
@@ -109,6 +122,14 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
             rates_into(mid, dq, p, r)
             for f in range(nf):
                 new[f, j] = q[f, j] + dt * r[f]
+
+    stages = interior if interior is not None else generic_interior
+
+    @njit
+    def step(q, half, new, dz, dt, p, lo_field, lo_value, hi_field, hi_value, buf):
+        nf, nn = q.shape
+        mid, dq, r, qt = buf[0], buf[1], buf[2], buf[3]
+        stages(q, half, new, dz, dt, p)
         for side in range(2):  # boundary nodes on half cells
             j = 0 if side == 0 else nn - 1
             for f in range(nf):
@@ -140,6 +161,7 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
         q,
         dz,
         dt,
+        n0,
         n_steps,
         p_on,
         p_off,
@@ -162,36 +184,43 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
         before = np.zeros(nb)
         after = np.zeros(nb)
         tmp = np.zeros(nb)
-        for b in range(nb):
-            budget[b] = 0.0
         half = np.zeros((nf, nn - 1))
         new = np.zeros((nf, nn))
         buf = np.zeros((4, nf))
         p = np.zeros(p_on.shape[0])
         p_prev = np.full(p_on.shape[0], np.nan)
-        k_snap = 0
         q[lo_field, 0] = lo_value
         q[hi_field, nn - 1] = hi_value
         for n in range(n_steps + 1):
-            while k_snap < snap_steps.shape[0] and snap_steps[k_snap] == n:
-                snaps[k_snap, :, :] = q
-                k_snap += 1
-            if n % sample_every == 0:
+            if n % CHECK_EVERY == 0 or n == n_steps:
+                for f in range(nf):
+                    for j in range(nn):
+                        v = q[f, j]
+                        if not np.isfinite(v):
+                            return NON_FINITE, n
+                        if abs(v) > limit:
+                            return RUNAWAY, n
+            for k in range(snap_steps.shape[0]):
+                if snap_steps[k] == n0 + n:
+                    snaps[k, :, :] = q
+            if (n0 + n) % sample_every == 0:
+                i = (n0 + n) // sample_every
                 m = q[watch, 0]
                 for j in range(1, nn):
                     m = max(m, q[watch, j])
-                history[0, n // sample_every] = m
-                history[1, n // sample_every] = q[watch, 0]
+                history[0, i] = m
+                history[1, i] = q[watch, 0]
                 for f in range(history.shape[0] - 2):
-                    history[2 + f, n // sample_every] = q[f, nn - 1]
+                    history[2 + f, i] = q[f, nn - 1]
             if n == n_steps:
                 break
-            courant = 0.0
-            for j in range(nn):
-                courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
-            if courant > CFL_LIMIT:
-                return CFL_EXCEEDED, n
-            factor = schedule((n + 0.5) * dt, sched)
+            if n % CHECK_EVERY == 0:
+                courant = 0.0
+                for j in range(nn):
+                    courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
+                if courant > CFL_LIMIT:
+                    return CFL_EXCEEDED, n
+            factor = schedule((n0 + n + 0.5) * dt, sched)
             changed = False
             for k in range(p.shape[0]):
                 p[k] = p_off[k] + factor * (p_on[k] - p_off[k])
@@ -211,13 +240,6 @@ def make_integrator(rates_into, wave_speed, budget_into, schedule=step_schedule)
                         budget[b] += 0.5 * dt * (before[b] + after[b])
                     else:
                         budget[b] = after[b]
-            for f in range(nf):
-                for j in range(nn):
-                    v = q[f, j]
-                    if not np.isfinite(v):
-                        return NON_FINITE, n + 1
-                    if abs(v) > limit:
-                        return RUNAWAY, n + 1
         return OK, n_steps
 
     return integrate

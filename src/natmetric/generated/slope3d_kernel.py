@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.slope3d.kernel_spec.
 Symbolic input sha256: 6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c
-Generator version: 1
+Generator version: 2
 
 The 3-D slope r = (xi + X(zeta, t), eta, zeta) with the five-parameter det-1
 natural metric, in the natural left tensor b = F g_nat^-1 F^T (sigma = S (b - 1)
@@ -55,6 +55,52 @@ def rates_into(q, dq, p, out):
     out[4] = r[4]
     out[5] = r[5]
     out[6] = r[6]
+
+
+@njit
+def interior(q, half, new, dz, dt, p):
+    """Richtmyer's half step at the midpoints and full step at the interior
+    nodes, fields unrolled (natmetric.solver closes the boundary nodes)."""
+    nn = q.shape[1]
+    q_bxx, h_bxx, n_bxx = q[0], half[0], new[0]
+    q_byy, h_byy, n_byy = q[1], half[1], new[1]
+    q_bzz, h_bzz, n_bzz = q[2], half[2], new[2]
+    q_bxy, h_bxy, n_bxy = q[3], half[3], new[3]
+    q_bxz, h_bxz, n_bxz = q[4], half[4], new[4]
+    q_byz, h_byz, n_byz = q[5], half[5], new[5]
+    q_U, h_U, n_U = q[6], half[6], new[6]
+    for j in range(nn - 1):
+        m_bxx = 0.5 * (q_bxx[j] + q_bxx[j + 1])
+        m_byy = 0.5 * (q_byy[j] + q_byy[j + 1])
+        m_bzz = 0.5 * (q_bzz[j] + q_bzz[j + 1])
+        m_bxy = 0.5 * (q_bxy[j] + q_bxy[j + 1])
+        m_bxz = 0.5 * (q_bxz[j] + q_bxz[j + 1])
+        m_byz = 0.5 * (q_byz[j] + q_byz[j + 1])
+        m_U = 0.5 * (q_U[j] + q_U[j + 1])
+        r = rates(m_bxx, m_byy, m_bzz, m_bxy, m_bxz, m_byz, m_U, (q_bxx[j + 1] - q_bxx[j]) / dz, (q_byy[j + 1] - q_byy[j]) / dz, (q_bzz[j + 1] - q_bzz[j]) / dz, (q_bxy[j + 1] - q_bxy[j]) / dz, (q_bxz[j + 1] - q_bxz[j]) / dz, (q_byz[j + 1] - q_byz[j]) / dz, (q_U[j + 1] - q_U[j]) / dz, p[0], p[1])
+        h_bxx[j] = m_bxx + 0.5 * dt * r[0]
+        h_byy[j] = m_byy + 0.5 * dt * r[1]
+        h_bzz[j] = m_bzz + 0.5 * dt * r[2]
+        h_bxy[j] = m_bxy + 0.5 * dt * r[3]
+        h_bxz[j] = m_bxz + 0.5 * dt * r[4]
+        h_byz[j] = m_byz + 0.5 * dt * r[5]
+        h_U[j] = m_U + 0.5 * dt * r[6]
+    for j in range(1, nn - 1):
+        m_bxx = 0.5 * (h_bxx[j - 1] + h_bxx[j])
+        m_byy = 0.5 * (h_byy[j - 1] + h_byy[j])
+        m_bzz = 0.5 * (h_bzz[j - 1] + h_bzz[j])
+        m_bxy = 0.5 * (h_bxy[j - 1] + h_bxy[j])
+        m_bxz = 0.5 * (h_bxz[j - 1] + h_bxz[j])
+        m_byz = 0.5 * (h_byz[j - 1] + h_byz[j])
+        m_U = 0.5 * (h_U[j - 1] + h_U[j])
+        r = rates(m_bxx, m_byy, m_bzz, m_bxy, m_bxz, m_byz, m_U, (h_bxx[j] - h_bxx[j - 1]) / dz, (h_byy[j] - h_byy[j - 1]) / dz, (h_bzz[j] - h_bzz[j - 1]) / dz, (h_bxy[j] - h_bxy[j - 1]) / dz, (h_bxz[j] - h_bxz[j - 1]) / dz, (h_byz[j] - h_byz[j - 1]) / dz, (h_U[j] - h_U[j - 1]) / dz, p[0], p[1])
+        n_bxx[j] = q_bxx[j] + dt * r[0]
+        n_byy[j] = q_byy[j] + dt * r[1]
+        n_bzz[j] = q_bzz[j] + dt * r[2]
+        n_bxy[j] = q_bxy[j] + dt * r[3]
+        n_bxz[j] = q_bxz[j] + dt * r[4]
+        n_byz[j] = q_byz[j] + dt * r[5]
+        n_U[j] = q_U[j] + dt * r[6]
 
 
 @njit

@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.slope.kernel_spec.
 Symbolic input sha256: 3a11cf42323ab755995d4cf7058232c086e2caa602094f4369a36984e2a01f09
-Generator version: 1
+Generator version: 2
 
 (eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)
 and nu(Eps) (*3), nondimensional (S = rho = eta_p = 1, section IV D).
@@ -43,6 +43,32 @@ def rates_into(q, dq, p, out):
     out[0] = r[0]
     out[1] = r[1]
     out[2] = r[2]
+
+
+@njit
+def interior(q, half, new, dz, dt, p):
+    """Richtmyer's half step at the midpoints and full step at the interior
+    nodes, fields unrolled (natmetric.solver closes the boundary nodes)."""
+    nn = q.shape[1]
+    q_alpha, h_alpha, n_alpha = q[0], half[0], new[0]
+    q_sigma, h_sigma, n_sigma = q[1], half[1], new[1]
+    q_U, h_U, n_U = q[2], half[2], new[2]
+    for j in range(nn - 1):
+        m_alpha = 0.5 * (q_alpha[j] + q_alpha[j + 1])
+        m_sigma = 0.5 * (q_sigma[j] + q_sigma[j + 1])
+        m_U = 0.5 * (q_U[j] + q_U[j + 1])
+        r = rates(m_alpha, m_sigma, m_U, (q_alpha[j + 1] - q_alpha[j]) / dz, (q_sigma[j + 1] - q_sigma[j]) / dz, (q_U[j + 1] - q_U[j]) / dz, p[0], p[1])
+        h_alpha[j] = m_alpha + 0.5 * dt * r[0]
+        h_sigma[j] = m_sigma + 0.5 * dt * r[1]
+        h_U[j] = m_U + 0.5 * dt * r[2]
+    for j in range(1, nn - 1):
+        m_alpha = 0.5 * (h_alpha[j - 1] + h_alpha[j])
+        m_sigma = 0.5 * (h_sigma[j - 1] + h_sigma[j])
+        m_U = 0.5 * (h_U[j - 1] + h_U[j])
+        r = rates(m_alpha, m_sigma, m_U, (h_alpha[j] - h_alpha[j - 1]) / dz, (h_sigma[j] - h_sigma[j - 1]) / dz, (h_U[j] - h_U[j - 1]) / dz, p[0], p[1])
+        n_alpha[j] = q_alpha[j] + dt * r[0]
+        n_sigma[j] = q_sigma[j] + dt * r[1]
+        n_U[j] = q_U[j] + dt * r[2]
 
 
 @njit
