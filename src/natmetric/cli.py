@@ -257,16 +257,29 @@ def _fmt(v) -> str:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from natmetric.sweep import load_cases, run_sweep, text_progress
+    from natmetric.sweep import SweepError, load_cases, run_sweep, text_progress
 
     cases = load_cases(args.source)  # validates every case before anything runs
-    n = run_sweep(
-        cases,
-        Path(args.out),
-        jobs=args.jobs,
-        resume=args.resume,
-        progress=None if args.quiet else text_progress,
-    )
+    try:
+        n = run_sweep(
+            cases,
+            Path(args.out),
+            jobs=args.jobs,
+            resume=args.resume,
+            progress=None if args.quiet else text_progress,
+            scheduler=args.scheduler,
+            settle=not args.full_runs,
+        )
+    except KeyboardInterrupt:
+        print(
+            f"natmetric sweep: interrupted; the finished cases are in {args.out}: "
+            "rerun with --resume to do the rest",
+            file=sys.stderr,
+        )
+        return 130
+    except SweepError as exc:
+        print(f"natmetric sweep: error: {exc}", file=sys.stderr)
+        return 1
     print(f"{n} case(s) written to {args.out} ({len(cases) - n} already there)")
     return 0
 
@@ -414,6 +427,17 @@ def build_parser() -> argparse.ArgumentParser:
     sw.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
     sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on this Dask distributed scheduler (e.g. tcp://host:8786; needs the "
+        "'cluster' extra; start workers with --nthreads 1)",
+    )
+    sw.add_argument(
+        "--full-runs",
+        action="store_true",
+        help="integrate every case to t_end (default: stop once its observables settled)",
+    )
     sw.set_defaults(func=cmd_sweep)
 
     sh = sub.add_parser("shear", help="steady simple shear against Bingham's law")

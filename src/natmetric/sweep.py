@@ -1,9 +1,10 @@
 """Sweeps of slope-flow cases: inputs from CSV, a TOML grid or a preset; results to CSV.
 
-Cases run over a process pool (``jobs``, default all local cores).  Each
-finished case is appended to the output CSV and flushed at once, so an
-interrupted sweep keeps what it finished and ``resume=True`` skips the cases
-already in the file.  Bad input (a malformed CSV line, an unknown column, a
+Cases run over a local process pool (``jobs``, default all local cores) or a
+Dask distributed cluster (``scheduler``).  Each finished case is appended to
+the output CSV and flushed at once, so an interrupted sweep keeps what it
+finished and ``resume=True`` skips the cases already in the file; a case whose
+worker dies is retried.  Bad input (a malformed CSV line, an unknown column, a
 value out of range) is reported with its line before anything runs.
 """
 
@@ -19,7 +20,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
-from natmetric.slope_flow import SUMMARY_FIELDS, SlopeCase, run_slope
+from natmetric.slope_flow import SUMMARY_FIELDS, SlopeCase, column, run_slope
 
 INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega")
 REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
@@ -150,8 +151,8 @@ def case_key(c: SlopeCase) -> tuple[float, ...]:
     return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl, c.omega))
 
 
-def _row(c: SlopeCase) -> dict:
-    s = run_slope(c).summary()
+def _row(c: SlopeCase, settle: bool = True) -> dict:
+    s = run_slope(c, settle=settle, energy=False).summary()
     row = {
         "h": c.h,
         "forcing": c.forcing,
@@ -166,14 +167,108 @@ def _row(c: SlopeCase) -> dict:
     return row
 
 
+def _schedules(cases: list[SlopeCase]) -> tuple[str, ...]:
+    return tuple(sorted({"sine" if c.omega > 0 else "step" for c in cases}))
+
+
+def warm(schedules: tuple[str, ...] = ("step",)) -> None:
+    """Compile the slope kernels in this process before any case runs.
+
+    numba compiles once per process (natmetric's kernels are compiled in memory,
+    never cached on disk, so no two processes ever write one cache); warming each
+    worker first means no case pays for it and no two threads compile at once."""
+    for name in schedules:
+        column(name)
+
+
+class SweepError(RuntimeError):
+    """A sweep could not finish (the cases it finished are kept in its CSV)."""
+
+
+def _local(todo, jobs, settle, write, retries):
+    """Run ``todo`` on a local process pool; a pool broken by a dead worker is replaced
+    and the unfinished cases are retried (at most ``retries`` times)."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    remaining = {case_key(c): c for c in todo}
+    for attempt in range(retries + 1):
+        pool = ProcessPoolExecutor(max_workers=jobs, initializer=warm, initargs=(_schedules(todo),))
+        broken = False
+        try:
+            futures = {pool.submit(_row, c, settle): k for k, c in remaining.items()}
+            for fut in as_completed(futures):
+                if isinstance(fut.exception(), BrokenProcessPool):
+                    broken = True
+                    continue
+                write(fut.result())
+                del remaining[futures[fut]]
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown(wait=True)
+        if not broken:
+            return
+        if attempt == retries:
+            raise SweepError(
+                f"a worker died {retries + 1} times; {len(remaining)} case(s) not run "
+                "(the finished ones are in the CSV: rerun with --resume)"
+            )
+
+
+def _dask(todo, address, settle, write, retries):
+    """Run ``todo`` on the Dask cluster at ``address``: every worker (also one that
+    joins or restarts later) compiles the kernels once before it takes a case, and a
+    case whose worker dies is rescheduled by Dask (``retries`` more times)."""
+    try:
+        from distributed import Client, WorkerPlugin
+        from distributed import as_completed as dask_completed
+    except ImportError:
+        raise NatmetricInputError(
+            "--scheduler needs Dask distributed: pip install 'natmetric[cluster]'"
+        ) from None
+
+    schedules = _schedules(todo)
+
+    class Warm(WorkerPlugin):
+        name = "natmetric-warm"
+
+        def setup(self, worker):
+            warm(schedules)
+
+    with Client(address, timeout="30s") as client:
+        threads = set(client.nthreads().values())
+        if threads - {1}:
+            sys.stderr.write(
+                f"natmetric sweep: warning: workers with {sorted(threads)} threads; numba "
+                "kernels run one per core, start workers with --nthreads 1\n"
+            )
+        client.register_plugin(Warm())
+        futures = [client.submit(_row, c, settle, pure=False, retries=retries) for c in todo]
+        try:
+            for fut in dask_completed(futures):
+                write(fut.result())
+        except BaseException:
+            client.cancel(futures)
+            raise
+
+
 def run_sweep(
     cases: list[SlopeCase],
     out: Path,
     jobs: int | None = None,
     resume: bool = False,
     progress: Callable[[int, int], None] | None = None,
+    scheduler: str | None = None,
+    settle: bool = True,
+    retries: int = 2,
 ) -> int:
-    """Run ``cases``, appending one CSV row per finished case to ``out``; return rows written."""
+    """Run ``cases``, appending one CSV row per finished case to ``out``; return rows written.
+
+    Local processes (``jobs``, default all cores) or a Dask cluster (``scheduler``,
+    its address).  ``settle``: stop each case once its observables have settled
+    (natmetric.slope_flow.integrate_column).  When every case is done the file is
+    rewritten in the order of ``cases``, so that a run gives the same file however
+    it was scheduled."""
     jobs = jobs or os.cpu_count() or 1
     if jobs < 1:
         raise NatmetricInputError(f"--jobs must be >= 1, got {jobs}")
@@ -201,15 +296,35 @@ def run_sweep(
             fh.flush()
         if progress:
             progress(0, len(todo))
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            futures = [pool.submit(_row, c) for c in todo]
-            for fut in as_completed(futures):
-                writer.writerow(fut.result())
-                fh.flush()
-                written += 1
-                if progress:
-                    progress(written, len(todo))
+
+        def write(row: dict) -> None:
+            nonlocal written
+            writer.writerow(row)
+            fh.flush()
+            written += 1
+            if progress:
+                progress(written, len(todo))
+
+        if todo and scheduler:
+            _dask(todo, scheduler, settle, write, retries)
+        elif todo:
+            _local(todo, jobs, settle, write, retries)
+    _sort(out, cases)
     return written
+
+
+def _sort(out: Path, cases: list[SlopeCase]) -> None:
+    """Rewrite ``out`` with its rows in the order of ``cases`` (atomically)."""
+    order = {case_key(c): k for k, c in enumerate(cases)}
+    with open(out, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    rows.sort(key=lambda r: order.get(_key(r[c] for c in INPUT_COLUMNS), len(order)))
+    tmp = out.with_name(out.name + ".tmp")
+    with open(tmp, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    os.replace(tmp, out)
 
 
 def read_results(path: Path) -> list[dict]:
