@@ -21,7 +21,7 @@ def _all_finite(result) -> bool:
 
 
 def test_cfl_at_the_limit_is_stable_over_ten_thousand_steps():
-    r = run_slope(SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=100, t_end=300, cfl=1.0))
+    r = run_slope(SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=100, t_end=300, cells=80, cfl=1.0))
     assert r.status == "ok" and r.steps >= 10_000 and _all_finite(r)
     _, z4 = steady_prediction(r.case)
     assert abs(r.alpha_wall_forced / z4 - 1) < 1e-3

@@ -205,10 +205,11 @@ def test_dimensional_input_is_converted_at_the_edge():
         SlopeCase.from_dimensional(H=1, S=1, rho=1, eta_p=0, sigma_Y=0, G_x=0, T_star=1, T_end=2)
 
 
-def test_energy_budget_closes_at_second_order(fig_e):
+def test_energy_budget_closes_at_second_order():
     """Gravitational work = dissipation (derived from (d7)) + kinetic + elastic energy."""
     coarse = run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, cells=100))
-    fine, crude = fig_e.energy, coarse.energy
+    fine = run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, cells=200))
+    fine, crude = fine.energy, coarse.energy
     assert fine["work"] > 0 and fine["dissipation"] > 0 and fine["elastic"] > 0
     assert abs(fine["balance_residual"]) < 1e-4 * fine["work"]
     ratio = crude["balance_residual"] / fine["balance_residual"]
@@ -220,3 +221,26 @@ def test_the_elastic_threshold_sits_at_half_the_yield_stress():
 
     x = elastic_threshold(steps=8)
     assert 0.49 < x < 0.52  # paper: 1/2 (the start-up overshoot doubles the wall stress)
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        dict(h=0.3, forcing=0.4, yield_=0.2, t_star=200.0, t_end=400.0),  # steady, then frozen
+        dict(h=0.3, forcing=0.08, yield_=0.2, t_star=100.0, t_end=200.0),  # elastic: frozen
+        dict(h=4.0, forcing=0.5, yield_=0.2, t_star=100.0, t_end=200.0),  # rings: runs on
+    ],
+)
+def test_early_stopping_keeps_the_observables_and_saves_steps(kw):
+    case = SlopeCase(**kw, cells=40)
+    full = run_slope(case, energy=False)
+    short = run_slope(case, energy=False, settle=True)
+    for name in ("alpha_wall_forced", "alpha_max_forced", "alpha_max_residual"):
+        a, b = getattr(full, name), getattr(short, name)
+        assert abs(b - a) <= 2e-3 * abs(a) + 1e-12, name
+    assert short.regime == full.regime
+    assert np.isfinite(short.snapshots).all()  # the skipped part holds the settled state
+    if short.settled_at is not None or short.frozen_at is not None:
+        assert short.steps < full.steps
+    else:
+        assert short.steps == full.steps

@@ -1,11 +1,16 @@
 """natmetric.sweep: inputs, errors with line numbers, per-case writing and resume."""
 
 import csv
+import multiprocessing
+import os
+import signal
+from collections import Counter
 
 import pytest
 
 from natmetric import NatmetricInputError
 from natmetric.cli import main
+from natmetric.slope_flow import SlopeCase
 from natmetric.sweep import cases_from_csv, cases_from_toml, load_cases, preset, run_sweep
 
 SMALL = "h,forcing,yield,t_star,t_end,cells\n1,0.2,0.3,5,10,20\n1,0.4,0.3,5,10,20\n"
@@ -88,3 +93,74 @@ def test_resume_refuses_a_file_with_other_columns(tmp_path):
     src.write_text(SMALL)
     with pytest.raises(NatmetricInputError, match="other columns"):
         run_sweep(cases_from_csv(src), out, jobs=1, resume=True)
+
+
+def test_the_paper_preset_has_the_papers_counts_in_its_boxes():
+    cases = preset("paper")
+    assert Counter(c.t_star for c in cases) == {100.0: 801, 200.0: 689}
+    assert all(0.2 <= c.h <= 8 and 0.05 <= c.yield_ <= 0.3 for c in cases)
+    a1, a2 = preset("paper-a1"), preset("paper-a2")
+    assert len(a1) + len(a2) == len(cases)
+    assert all(c.yield_ <= c.forcing <= 0.72 for c in a1)
+    assert all(0.3 <= c.forcing / c.yield_ <= 1.3 + 1e-6 for c in a2)
+
+
+def _quick_cases(n: int) -> list:
+    return [
+        SlopeCase(h=0.5 + 0.25 * k, forcing=0.1 + 0.05 * k, yield_=0.2, t_star=10, t_end=20)
+        for k in range(n)
+    ]
+
+
+def _without_timing(path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return [{k: v for k, v in r.items() if k != "wall_seconds"} for r in csv.DictReader(fh)]
+
+
+def test_an_interrupted_sweep_keeps_its_cases_and_resumes_without_redoing_them(tmp_path):
+    cases, out = _quick_cases(6), tmp_path / "out.csv"
+
+    def interrupt(k: int, n: int) -> None:
+        if k == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(cases, out, jobs=1, progress=interrupt)
+    assert len(_without_timing(out)) == 2  # the finished cases are on disk
+    assert run_sweep(cases, out, jobs=2, resume=True) == 4
+    assert len(_without_timing(out)) == 6
+
+
+def test_a_case_whose_worker_dies_is_retried(tmp_path):
+    cases, out = _quick_cases(6), tmp_path / "out.csv"
+    killed = []
+
+    def kill_a_worker(k: int, n: int) -> None:
+        if k == 1 and not killed:
+            child = multiprocessing.active_children()[0]
+            os.kill(child.pid, signal.SIGKILL)
+            killed.append(child.pid)
+
+    assert run_sweep(cases, out, jobs=2, progress=kill_a_worker) == 6
+    assert killed
+    rows = _without_timing(out)
+    assert [float(r["forcing"]) for r in rows] == [c.forcing for c in cases]  # once each
+
+
+def test_a_dask_cluster_writes_the_same_csv_as_a_local_run(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    cases = _quick_cases(4)
+    run_sweep(cases, tmp_path / "local.csv", jobs=2)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        run_sweep(cases, tmp_path / "dask.csv", scheduler=cluster.scheduler_address)
+    assert _without_timing(tmp_path / "dask.csv") == _without_timing(tmp_path / "local.csv")
+
+
+def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
+    coarse = load_cases("paper-quick", accuracy=0.1)
+    fine = load_cases("paper-quick", accuracy=0.01)
+    assert all(a.cells < b.cells for a, b in zip(coarse, fine, strict=True))
+    with pytest.raises(NatmetricInputError, match="--accuracy"):
+        load_cases("paper-quick", accuracy=0.0)

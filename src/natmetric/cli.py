@@ -162,6 +162,19 @@ def cmd_derive(args: argparse.Namespace) -> int:
     return 0
 
 
+def _accuracy_argument(p: argparse.ArgumentParser) -> None:
+    from natmetric.accuracy import DEFAULT_ACCURACY
+
+    p.add_argument(
+        "--accuracy",
+        type=float,
+        default=None,
+        metavar="TOL",
+        help="target relative error of steady and residual alpha; picks the cells "
+        f"from the measured convergence (default {DEFAULT_ACCURACY})",
+    )
+
+
 def _case_arguments(p: argparse.ArgumentParser, required: bool = True) -> None:
     """The flags of one slope case (shared by `slope` and `slope3d`)."""
     p.add_argument("--h", type=float, required=required, help="H / l0")
@@ -173,9 +186,17 @@ def _case_arguments(p: argparse.ArgumentParser, required: bool = True) -> None:
         "--cells",
         type=int,
         default=None,
-        help="cells across the layer (default: dz ~ 0.025 l0, 50 to 200 cells)",
+        help="cells across the layer (default: chosen by --accuracy)",
     )
-    p.add_argument("--cfl", type=float, default=0.8, help="Courant number, (0, 1]")
+    _accuracy_argument(p)
+    from natmetric.accuracy import DEFAULT_CFL
+
+    p.add_argument(
+        "--cfl",
+        type=float,
+        default=DEFAULT_CFL,
+        help=f"Courant number, (0, 1] (default {DEFAULT_CFL})",
+    )
     p.add_argument(
         "--omega",
         type=float,
@@ -189,7 +210,8 @@ def _case_from(args: argparse.Namespace, **override):
     from natmetric.slope_flow import SlopeCase
 
     kw = dict(h=args.h, forcing=args.forcing, yield_=args.yield_, t_star=args.t_star,
-              t_end=args.t_end, cells=args.cells, cfl=args.cfl, omega=args.omega)  # fmt: skip
+              t_end=args.t_end, cells=args.cells, cfl=args.cfl, omega=args.omega,
+              accuracy=args.accuracy)  # fmt: skip
     kw.update(override)
     return SlopeCase(**kw)
 
@@ -259,7 +281,10 @@ def _fmt(v) -> str:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from natmetric.sweep import SweepError, load_cases, run_sweep, text_progress
 
-    cases = load_cases(args.source)  # validates every case before anything runs
+    if (args.source is None) == (args.preset is None):
+        raise NatmetricInputError("give a source file or --preset NAME (one of them)")
+    # validates every case before anything runs
+    cases = load_cases(args.source or args.preset, accuracy=args.accuracy)
     try:
         n = run_sweep(
             cases,
@@ -281,6 +306,69 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         print(f"natmetric sweep: error: {exc}", file=sys.stderr)
         return 1
     print(f"{n} case(s) written to {args.out} ({len(cases) - n} already there)")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.bench import run
+
+    result = run(quick=args.quick)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    for key in ("kernel", "hand", "numpy", "mol", "pyclaw"):
+        v = result[f"{key}_cell_updates_per_s"]
+        print(f"{key:>8}: {'n/a' if v is None else f'{v:.3g}'} cell updates/s")
+    print(f"parallel efficiency (2 cores vs 1): {result['parallel_efficiency']:.3f}")
+    for name, ratio in result["ratios"].items():
+        met = result["goals_met"][name]
+        print(f"{name:>20}: {'n/a' if ratio is None else f'{ratio:.3g}'}  (goal met: {met})")
+    return 0
+
+
+def cmd_convergence(args: argparse.Namespace) -> int:
+    import json
+    from dataclasses import asdict
+
+    from natmetric import convergence as cv
+
+    if args.sample:
+        from natmetric.accuracy import DEFAULT_ACCURACY
+
+        rows = cv.sample(tols=(DEFAULT_ACCURACY,))
+        env, check = cv.envelopes(rows), cv.held(rows)
+        if args.json:
+            print(json.dumps({"rows": rows, "envelopes": env, "default_accuracy": check}))
+        else:
+            for k, v in env.items():
+                print(f"{k} = {v:.3g}  (natmetric.accuracy: measured envelope x 1.25)")
+            for k, v in check.items():
+                print(f"at --accuracy {DEFAULT_ACCURACY}: {k} = {v}")
+        return 0
+    if args.plot:
+        _require_matplotlib()
+    points = cv.study()
+    order = cv.orders(points)
+    if args.plot:
+        from natmetric.figures import fig_convergence
+
+        fig_convergence(points, args.plot)
+    if args.json:
+        print(json.dumps({"points": [asdict(p) for p in points],
+                          "orders": {" / ".join(k): v for k, v in order.items()}}))  # fmt: skip
+        return 0
+    print(
+        f"{'regime':>10} {'observable':>15} {'cells':>6} {'error':>10} {'order':>6} {'seconds':>8}"
+    )
+    for key, ords in order.items():
+        series = sorted((p for p in points if (p.regime, p.observable) == key),
+                        key=lambda p: p.cells)  # fmt: skip
+        for k, p in enumerate(series):
+            o = ords[k - 1] if k else None
+            print(f"{p.regime:>10} {p.observable:>15} {p.cells:>6} {p.error:>10.3g} "
+                  f"{'' if o is None else f'{o:.2f}':>6} {p.seconds:>8.3f}")  # fmt: skip
     return 0
 
 
@@ -420,9 +508,12 @@ def build_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
     sw.add_argument(
         "source",
+        nargs="?",
         help="a .csv or .toml file, or a preset: paper, paper-a1, "
-        "paper-a2 (add -quick for a small version)",
+        "paper-a2, shake (add -quick for a small version)",
     )
+    sw.add_argument("--preset", help="a preset by name (the same as giving it as source)")
+    _accuracy_argument(sw)
     sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
     sw.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
@@ -477,6 +568,21 @@ def build_parser() -> argparse.ArgumentParser:
     br.add_argument("--json", action="store_true", help="JSON output")
     br.add_argument("--plot", metavar="FILE", help="draw Fig. H to FILE (PNG)")
     br.set_defaults(func=cmd_brick)
+
+    cv = sub.add_parser("convergence", help="error against grid and wall time (the trade)")
+    cv.add_argument("--json", action="store_true", help="print one JSON object")
+    cv.add_argument("--plot", metavar="FILE", help="draw error against cells and time (PNG)")
+    cv.add_argument(
+        "--sample",
+        action="store_true",
+        help="measure the error envelopes of natmetric.accuracy over 40 cases of the box",
+    )
+    cv.set_defaults(func=cmd_convergence)
+
+    be = sub.add_parser("bench", help="the generated kernel against its peers (one run)")
+    be.add_argument("--json", action="store_true", help="print one JSON object")
+    be.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test)")
+    be.set_defaults(func=cmd_bench)
 
     pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
     pa.add_argument("--out", required=True, help="output folder")

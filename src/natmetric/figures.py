@@ -229,3 +229,30 @@ def fig_3d(rows: list[dict], path: str) -> None:
         ax.axvline(1.0, color="0.8", lw=0.6)
         ax.legend(fontsize=6)
     _save(plt, fig, path)
+
+
+def fig_convergence(points: list, path: str) -> None:
+    """Error against wall time, one line per (regime, observable) of a convergence
+    study (natmetric.convergence.study), labelled with the cells at each point."""
+    plt = _pyplot()
+    fig, (ax_n, ax_t) = plt.subplots(1, 2, figsize=(11, 4.2))
+    keys = list(dict.fromkeys((p.regime, p.observable) for p in points))
+    for key in keys:
+        series = sorted((p for p in points if (p.regime, p.observable) == key),
+                        key=lambda p: p.cells)  # fmt: skip
+        series = [p for p in series if p.error > 0]
+        if not series:
+            continue
+        label = f"{key[0]}: {key[1]}"
+        ax_n.loglog([p.cells for p in series], [p.error for p in series], "o-", label=label)
+        ax_t.loglog([p.seconds for p in series], [p.error for p in series], "o-", label=label)
+    n = np.array([10, 320])
+    ax_n.loglog(n, 0.5 / n, "k:", lw=1, label="first order")
+    ax_n.loglog(n, 5.0 / n**2, "k--", lw=1, label="second order")
+    ax_n.set_xlabel("cells across the layer")
+    ax_t.set_xlabel("wall time of the run (s, one core)")
+    for ax in (ax_n, ax_t):
+        ax.set_ylabel("relative error")
+        ax.grid(True, which="both", alpha=0.3)
+    ax_n.legend(fontsize=7)
+    _save(plt, fig, path)

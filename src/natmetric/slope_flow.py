@@ -18,6 +18,7 @@ from functools import cache
 
 import numpy as np
 
+from natmetric.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
 from natmetric.errors import NatmetricInputError
 from natmetric.solver import (
     CFL_LIMIT,
@@ -28,12 +29,7 @@ from natmetric.solver import (
     step_schedule,
 )
 
-#: Default Courant number: below the scheme's limit of 1 with a margin for the
-#: boundary closure and for alpha < 0 (wave speed e^{-alpha/2} > 1).
-DEFAULT_CFL = 0.8
 MIN_CELLS = 8
-#: Default resolution: dz close to 0.025 l0, between 50 and 200 cells.
-TARGET_DZ, MIN_DEFAULT_CELLS, MAX_DEFAULT_CELLS = 0.025, 50, 200
 #: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
 STEADY_TOLERANCE = 0.02
 #: A field beyond this magnitude is reported as runaway, not integrated further.
@@ -71,18 +67,26 @@ class SlopeCase:
     yield_: float
     t_star: float = 100.0
     t_end: float = 200.0
-    cells: int | None = None  # None: the default resolution (TARGET_DZ, clamped)
+    #: None: chosen from ``accuracy`` (natmetric.accuracy.cells_for)
+    cells: int | None = None
     cfl: float = DEFAULT_CFL
     #: 0: the tilted slope (steady gravity, section IV).  > 0: the layer shaken
     #: horizontally as in Nakahara and Matsuo, body force rho A omega^2 sin(omega t)
     #: for t < T*; then ``forcing`` is the amplitude rho A omega^2 H / S and omega
     #: is in 1/tau0.
     omega: float = 0.0
+    #: target relative error of the observables when ``cells`` is not given (None:
+    #: natmetric.accuracy.DEFAULT_ACCURACY)
+    accuracy: float | None = None
 
     def __post_init__(self) -> None:
+        if self.accuracy is not None:
+            if self.cells is not None:
+                raise NatmetricInputError("give --cells or --accuracy, not both")
+            check_accuracy(self.accuracy)
         if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
-            n = min(MAX_DEFAULT_CELLS, max(MIN_DEFAULT_CELLS, math.ceil(self.h / TARGET_DZ)))
-            object.__setattr__(self, "cells", n)
+            tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
+            object.__setattr__(self, "cells", cells_for(max(self.h, 0.0), tol))
         for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
             v = getattr(self, name)
             if not isinstance(v, int | float) or not math.isfinite(v):
@@ -330,13 +334,22 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
     return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
 
 
-#: Early stopping (``settle=True``, the sweep's default): during the forcing, once the
-#: max of alpha, alpha at the wall and U(H) each vary by at most SETTLE_TOLERANCE of
-#: their mean over the last settle window, the flow is steady and the run jumps to the
-#: switch-off; after it, once alpha (max and wall) has not changed at all over the
-#: window (nu = 0 everywhere), alpha is frozen and the run stops.  The window is
-#: SETTLE_WINDOW tau0 or SETTLE_PERIODS periods 4H of the layer's slowest elastic wave,
-#: whichever is longer; the run is checked every SETTLE_CHUNK tau0.
+#: Early stopping (``settle=True``, the sweep's default), checked every SETTLE_CHUNK
+#: tau0 over the last settle window (SETTLE_WINDOW tau0 or SETTLE_PERIODS periods 4H of
+#: the layer's elastic waves, whichever is longer):
+#:
+#: * steady flow: during the forcing, once the max of alpha, alpha at the wall and
+#:   U(H) each vary by at most SETTLE_TOLERANCE of their mean, the run jumps to the
+#:   switch-off (measured over the paper sweep: observables change by <= 1.1e-4);
+#: * an untouched layer: alpha = 0 everywhere keeps the layer homogeneous, and its
+#:   linear waves are periodic with period 4H.  Under the step forcing, alpha still 0
+#:   after the window (past the start-up overshoot at t = 2H, the largest stress the
+#:   waves reach) stays 0 for good; after the switch-off, free waves that did not
+#:   yield over the window never will.  The run stops.
+#:
+#: A layer with a frozen alpha != 0 is not homogeneous: its waves are not periodic and
+#: yield again after quiet spells of 27 to over 40 tau0 (measured), so such runs go on
+#: to t_end.
 SETTLE_TOLERANCE = 1e-4
 SETTLE_WINDOW = 20.0
 SETTLE_PERIODS = 2.0
@@ -451,7 +464,7 @@ def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
     chunk = sample_every * max(1, round(SETTLE_CHUNK / (sample_every * dt)))
     u_row = 2 + col.wall_field
     n, done, settled_at, frozen_at = 0, 0, None, None
-    status = OK
+    status, yielded = OK, False
     while n < n_steps:
         end = min(n_steps, n + chunk, n_off if n < n_off else n_steps)
         status, k = _call(col, q, dz, dt, n, end - n, *fixed, budget=budget)
@@ -460,24 +473,31 @@ def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
         if status != OK:
             break
         t_now = n * dt
-        sel = slice(0, n // sample_every + 1)
+        first = max(0, math.floor((t_now - window) / (sample_every * dt)) - 1)
+        sel = slice(first, n // sample_every + 1)  # the samples of the last window
         t, hist = times[sel], history[:, sel]
         keep = np.isfinite(hist[0])
         t, hist = t[keep], hist[:, keep]
-        if n < n_off and settled_at is None:
-            if _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE):
-                settled_at = t_now
-                skipped = (snap_steps > n) & (snap_steps < n_off)
-                snaps[skipped] = q
-                n = n_off
-        elif (
-            n_off <= n < n_steps
-            and t_now - window >= n_off * dt - 1e-9
-            and _settled(t, (hist[0], hist[1]), t_now, window, 0.0)
+        untouched = not (q[0].any() or hist[0].any() or hist[1].any())
+        yielded = yielded or not untouched
+        covered = t.size > 0 and t[0] <= t_now - window + 1e-9
+        if (
+            covered
+            and untouched
+            and ((n < n_off and not yielded and case.omega == 0) or n - n_off >= window / dt - 1e-9)
         ):
             frozen_at = t_now
             snaps[snap_steps > n] = q
             break
+        if (
+            n < n_off
+            and settled_at is None
+            and _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE)
+        ):
+            settled_at = t_now
+            skipped = (snap_steps > n) & (snap_steps < n_off)
+            snaps[skipped] = q
+            n = n_off
     return status, done, settled_at, frozen_at
 
 
@@ -504,8 +524,9 @@ def run_slope(
     times, amax, awall = run.times, run.history[0], run.history[1]
     u_top = run.history[2 + col.wall_field]
     f0, f1 = 0.5 * case.t_star, t_window
-    if run.settled_at is not None and run.settled_at < t_window:
-        f0, f1 = run.settled_at - settle_window(case), run.settled_at
+    cut = run.settled_at if run.settled_at is not None else run.frozen_at
+    if cut is not None and cut < t_window:  # stopped early: the window before the cut
+        f0, f1 = cut - settle_window(case), cut
     forced = _window_stats(times, amax, f0, f1)
     forced_wall = _window_stats(times, awall, f0, f1)
     forced_u = _window_stats(times, u_top, f0, f1)

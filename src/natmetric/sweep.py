@@ -19,16 +19,21 @@ from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+from natmetric.accuracy import check_accuracy
 from natmetric.errors import NatmetricInputError
 from natmetric.slope_flow import SUMMARY_FIELDS, SlopeCase, column, run_slope
 
-INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega")
+#: the columns that identify a case (cells is what was used, also when chosen by accuracy)
+KEY_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega")
+INPUT_COLUMNS = (*KEY_COLUMNS, "accuracy")
 REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
 RESULT_COLUMNS = tuple(k for k in SUMMARY_FIELDS if k != "cells")  # cells is an input
 COLUMNS = INPUT_COLUMNS + RESULT_COLUMNS
 
 
-def _case(values: dict[str, str | float], where: str) -> SlopeCase:
+def _case(values: dict[str, str | float], where: str, accuracy: float | None = None) -> SlopeCase:
+    if accuracy is not None and values.get("cells") in (None, ""):
+        values = {**values, "accuracy": values.get("accuracy") or accuracy}
     unknown = set(values) - set(INPUT_COLUMNS)
     if unknown:
         raise NatmetricInputError(
@@ -51,7 +56,7 @@ def _case(values: dict[str, str | float], where: str) -> SlopeCase:
         raise NatmetricInputError(f"{where}: {exc}") from None
 
 
-def cases_from_csv(path: Path) -> list[SlopeCase]:
+def cases_from_csv(path: Path, accuracy: float | None = None) -> list[SlopeCase]:
     with open(path, newline="") as fh:
         reader = csv.DictReader(fh)
         if reader.fieldnames is None:
@@ -61,13 +66,13 @@ def cases_from_csv(path: Path) -> list[SlopeCase]:
             where = f"{path}, line {reader.line_num}"
             if None in row:
                 raise NatmetricInputError(f"{where}: more values than columns")
-            out.append(_case(row, where))
+            out.append(_case(row, where, accuracy))
     if not out:
         raise NatmetricInputError(f"{path}: no cases")
     return out
 
 
-def cases_from_toml(path: Path) -> list[SlopeCase]:
+def cases_from_toml(path: Path, accuracy: float | None = None) -> list[SlopeCase]:
     """A grid: [grid] with a list (or a single value) per column; the cartesian product."""
     try:
         data = tomllib.loads(Path(path).read_text())
@@ -79,12 +84,12 @@ def cases_from_toml(path: Path) -> list[SlopeCase]:
     keys = list(grid)
     axes = [v if isinstance(v, list) else [v] for v in grid.values()]
     return [
-        _case(dict(zip(keys, combo, strict=True)), f"{path}, grid point {k + 1}")
+        _case(dict(zip(keys, combo, strict=True)), f"{path}, grid point {k + 1}", accuracy)
         for k, combo in enumerate(itertools.product(*axes))
     ]
 
 
-def shake_preset(quick: bool = False) -> list[SlopeCase]:
+def shake_preset(quick: bool = False, accuracy: float | None = None) -> list[SlopeCase]:
     """The shaken layer: amplitude rho A omega^2 H/S against omega, h = 2, sigma_Y/S = 0.3.
 
     T* = 100 tau0 and 200 tau0 more after the shaking stops; omega from well below
@@ -93,54 +98,85 @@ def shake_preset(quick: bool = False) -> list[SlopeCase]:
     amplitudes = (0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8) if not quick else (0.1, 0.3, 0.6)
     omegas = (0.1, 0.3, 0.6, 0.785, 1.0, 2.0) if not quick else (0.3, 1.0)
     return [
-        SlopeCase(h=2.0, forcing=a, yield_=0.3, t_star=100.0, t_end=300.0, omega=w)
+        SlopeCase(
+            h=2.0, forcing=a, yield_=0.3, t_star=100.0, t_end=300.0, omega=w, accuracy=accuracy
+        )
         for a, w in itertools.product(amplitudes, omegas)
     ]
 
 
-def preset(name: str) -> list[SlopeCase]:
-    """`paper` (Fig. A1 and A2 together), `paper-a1`, `paper-a2`, `shake`, and `-quick`
+#: The paper's sweep (section IV E): 801 cases at T* = 100 tau0 and 689 at 200 tau0.
+PAPER_COUNTS = {100.0: 801, 200.0: 689}
+PAPER_QUICK = 60  # cases (T* = 100) of the -quick variants
+
+
+def paper_preset(
+    part: str = "paper", quick: bool = False, accuracy: float | None = None
+) -> list[SlopeCase]:
+    """The paper's sweep over the Fig. A1 and Fig. A2 boxes, t_end = 2 T*.
+
+    Points of the unscrambled 3-D Halton sequence (scipy.stats.qmc; bases 2, 3, 5;
+    point 0 skipped): the first 801 at T* = 100, the next 689 at T* = 200.  Per
+    point (u1, u2, u3): h = H/l0 = 0.2 * 40^u1 (log-uniform over Fig. A1's
+    0.2 .. 8), sigma_Y/S = 0.05 + 0.25 u2 (0.05 .. 0.30); even-numbered points fill
+    Fig. A2's box, x = rho G_x H/sigma_Y = 0.3 + u3 (0.3 .. 1.3: the elastic and
+    unsteady regimes and the (*r) range), odd-numbered ones Fig. A1's box,
+    rho G_x H/S = sigma_Y + (0.72 - sigma_Y) u3.  ``part``: "paper" (all),
+    "paper-a1" or "paper-a2" (the odd or even points); ``quick``: the first 60."""
+    from scipy.stats import qmc
+
+    total = PAPER_QUICK if quick else sum(PAPER_COUNTS.values())
+    points = qmc.Halton(d=3, scramble=False).random(total + 1)[1:]
+    t_stars = [100.0] * (PAPER_QUICK if quick else PAPER_COUNTS[100.0])
+    t_stars += [200.0] * (total - len(t_stars))
+    cases = []
+    for k, ((u1, u2, u3), ts) in enumerate(zip(points, t_stars, strict=True)):
+        box_a2 = k % 2 == 0
+        if (part == "paper-a1" and box_a2) or (part == "paper-a2" and not box_a2):
+            continue
+        y = 0.05 + 0.25 * u2
+        forcing = (0.3 + u3) * y if box_a2 else y + (0.72 - y) * u3
+        h = round(0.2 * 40.0**u1, 6)
+        cases.append(
+            SlopeCase(
+                h=h,
+                forcing=round(forcing, 6),
+                yield_=round(y, 6),
+                t_star=ts,
+                t_end=2 * ts,
+                accuracy=accuracy,
+            )
+        )
+    return cases
+
+
+def preset(name: str, accuracy: float | None = None) -> list[SlopeCase]:
+    """`paper` (:func:`paper_preset`), `paper-a1`, `paper-a2`, `shake`, and `-quick`
     variants of each."""
     quick = name.endswith("-quick")
     base = name.removesuffix("-quick")
     if base == "shake":
-        return shake_preset(quick)
+        return shake_preset(quick, accuracy)
     if base not in ("paper", "paper-a1", "paper-a2"):
         raise NatmetricInputError(
             f"unknown preset {name!r}; valid: paper, paper-a1, paper-a2, shake (each with -quick)"
         )
-    yields = (0.05, 0.1, 0.2, 0.3) if not quick else (0.1, 0.3)
-    hs = (0.2, 0.5, 1.0, 2.0, 4.0, 8.0) if not quick else (1.0, 4.0)
-    t_stars = (100.0, 200.0) if not quick else (100.0,)
-    ratios_a1 = (1.1, 1.3, 1.6, 2.0, 2.4, 3.0, 4.0, 6.0, 10.0, 14.0)
-    ratios_a2 = (0.6, 0.8, 1.02, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3)
-    if quick:
-        ratios_a1, ratios_a2 = (1.3, 2.0, 4.0), (0.8, 1.1, 1.2, 1.3)
-    ratios = {
-        "paper": sorted(set(ratios_a1) | set(ratios_a2)),
-        "paper-a1": ratios_a1,
-        "paper-a2": ratios_a2,
-    }[base]
-    cases = []
-    for y, x, h, ts in itertools.product(yields, ratios, hs, t_stars):
-        forcing = x * y
-        if forcing >= 0.72 and x not in ratios_a2:
-            continue
-        if forcing >= 1:
-            continue
-        cases.append(SlopeCase(h=h, forcing=round(forcing, 6), yield_=y, t_star=ts, t_end=2 * ts))
-    return cases
+    return paper_preset(base, quick, accuracy)
 
 
-def load_cases(source: str) -> list[SlopeCase]:
+def load_cases(source: str, accuracy: float | None = None) -> list[SlopeCase]:
+    """Cases from a CSV file, a TOML grid or a preset; ``accuracy`` picks the cells of
+    every case that does not give them (natmetric.accuracy.cells_for)."""
+    if accuracy is not None:
+        check_accuracy(accuracy)
     p = Path(source)
     if p.suffix == ".csv":
-        return cases_from_csv(p)
+        return cases_from_csv(p, accuracy)
     if p.suffix == ".toml":
-        return cases_from_toml(p)
+        return cases_from_toml(p, accuracy)
     if p.exists():
         raise NatmetricInputError(f"{p}: expected a .csv or .toml file")
-    return preset(source)
+    return preset(source, accuracy)
 
 
 def _key(values: Iterable) -> tuple[float, ...]:
@@ -148,6 +184,7 @@ def _key(values: Iterable) -> tuple[float, ...]:
 
 
 def case_key(c: SlopeCase) -> tuple[float, ...]:
+    """The identity of a case: the values of KEY_COLUMNS."""
     return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl, c.omega))
 
 
@@ -162,6 +199,7 @@ def _row(c: SlopeCase, settle: bool = True) -> dict:
         "cells": c.cells,
         "cfl": c.cfl,
         "omega": c.omega,
+        "accuracy": c.accuracy,
     }
     row.update({k: s[k] for k in RESULT_COLUMNS})
     return row
@@ -283,7 +321,7 @@ def run_sweep(
                     "delete it or choose another --out"
                 )
             for row in reader:
-                done.add(_key(row[c] for c in INPUT_COLUMNS))
+                done.add(_key(row[c] for c in KEY_COLUMNS))
     elif out.exists() and not resume:
         out.unlink()
     todo = [c for c in cases if case_key(c) not in done]
@@ -318,7 +356,7 @@ def _sort(out: Path, cases: list[SlopeCase]) -> None:
     order = {case_key(c): k for k, c in enumerate(cases)}
     with open(out, newline="") as fh:
         rows = list(csv.DictReader(fh))
-    rows.sort(key=lambda r: order.get(_key(r[c] for c in INPUT_COLUMNS), len(order)))
+    rows.sort(key=lambda r: order.get(_key(r[c] for c in KEY_COLUMNS), len(order)))
     tmp = out.with_name(out.name + ".tmp")
     with open(tmp, "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=COLUMNS)

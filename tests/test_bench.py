@@ -1,0 +1,23 @@
+"""natmetric.bench: every peer reports, in one JSON object (figures are not asserted:
+speed lives in the benchmark, not in tests)."""
+
+import json
+import math
+
+from natmetric.cli import main
+
+
+def test_bench_quick_reports_every_peer(capsys):
+    assert main(["bench", "--quick", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for key in (
+        "kernel_cell_updates_per_s",
+        "hand_cell_updates_per_s",
+        "numpy_cell_updates_per_s",
+        "mol_cell_updates_per_s",
+        "parallel_efficiency",
+    ):
+        assert math.isfinite(out[key]) and out[key] > 0, key
+    assert "pyclaw_cell_updates_per_s" in out
+    assert out["mol_matched"]["error"] <= out["matched_kernel"]["error"]
+    assert set(out["goals_met"]) == set(out["ratios"])

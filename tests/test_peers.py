@@ -1,0 +1,50 @@
+"""natmetric.peers: the benchmark's peers integrate the same scheme as the generated kernel."""
+
+import numpy as np
+import pytest
+
+from natmetric.peers import hand_integrate, mol_integrate, numpy_integrate
+from natmetric.slope_flow import SlopeCase, column, integrate_column
+
+CASE = SlopeCase(h=2.0, forcing=0.6, yield_=0.3, t_star=3.0, t_end=6.0, cells=40)
+
+
+@pytest.fixture(scope="module")
+def kernel_run():
+    return integrate_column(CASE, column(), energy=False)
+
+
+def _args(run):
+    return CASE.h / CASE.cells, run.dt, run.steps, CASE.forcing / CASE.h, CASE.yield_
+
+
+def _t_off(run):
+    return round(CASE.t_star / run.dt) * run.dt  # the switch-off on the time grid
+
+
+def test_the_hand_written_kernel_is_the_same_scheme_bit_for_bit(kernel_run):
+    dz, dt, n, f, y = _args(kernel_run)
+    q = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, _t_off(kernel_run))
+    assert np.array_equal(q, kernel_run.snapshots[-1])
+    assert np.abs(q[0]).max() > 0.01  # it yielded: the whole law was exercised
+    # the comparison catches a changed scheme: a different switch-off time differs
+    other = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, 0.5 * CASE.t_star)
+    assert np.abs(other - kernel_run.snapshots[-1]).max() > 1e-3
+
+
+def test_the_numpy_reference_matches_to_rounding(kernel_run):
+    dz, dt, n, f, y = _args(kernel_run)
+    q = numpy_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, _t_off(kernel_run))
+    assert np.abs(q - kernel_run.snapshots[-1]).max() < 1e-12
+
+
+def test_the_method_of_lines_converges_to_the_same_solution():
+    case = SlopeCase(h=2.0, forcing=0.6, yield_=0.3, t_star=4.0, t_end=4.0, cells=320)
+    ref = integrate_column(case, column(), energy=False).snapshots[-1]
+    errors = []
+    for n in (20, 40, 80):
+        q, nfev = mol_integrate(np.zeros((3, n + 1)), case.h / n, 4.0, 0.3, 0.3, 5.0, 1e-6)
+        assert nfev > 0
+        errors.append(np.abs(q - ref[:, :: 320 // n]).max())
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 0.01
