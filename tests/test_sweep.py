@@ -164,3 +164,40 @@ def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
     assert all(a.cells < b.cells for a, b in zip(coarse, fine, strict=True))
     with pytest.raises(NatmetricInputError, match="--accuracy"):
         load_cases("paper-quick", accuracy=0.0)
+
+
+def test_an_unreachable_scheduler_is_a_clear_error(tmp_path, capsys, monkeypatch):
+    pytest.importorskip("distributed")
+    import natmetric.sweep as sweep
+
+    monkeypatch.setattr(sweep, "CONNECT_TIMEOUT", 2)
+    src = tmp_path / "c.csv"
+    src.write_text(SMALL)
+    out = tmp_path / "o.csv"
+    argv = ["sweep", str(src), "--out", str(out), "--scheduler", "tcp://127.0.0.1:9", "--quiet"]
+    assert main(argv) == 1
+    assert "cannot reach the Dask scheduler" in capsys.readouterr().err
+    assert not out.exists()  # nothing half-written
+
+
+def test_a_dask_worker_that_dies_mid_sweep_has_its_case_rescheduled(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    cases, out = _quick_cases(6), tmp_path / "out.csv"
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        pids = list(client.run(os.getpid).values())
+        killed = []
+
+        def kill_a_worker(k: int, n: int) -> None:
+            if k == 1 and not killed:
+                os.kill(pids[0], signal.SIGKILL)
+                killed.append(pids[0])
+
+        run_sweep(cases, out, scheduler=cluster.scheduler_address, progress=kill_a_worker)
+    assert killed
+    rows = _without_timing(out)
+    assert [float(r["forcing"]) for r in rows] == [c.forcing for c in cases]

@@ -133,7 +133,7 @@ def _pause(seconds: float) -> None:
     time.sleep(seconds)
 
 
-def parallel_efficiency(n_cases: int = 40, repeats: int = 2) -> dict:
+def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
     """The sweep's cases (the paper preset, quick) on 2 warm worker processes against 1:
     T_1 / (2 T_2).  Warm: each worker has compiled the kernels (natmetric.sweep.warm)
     before the clock starts; the one-off compile time is reported beside it."""

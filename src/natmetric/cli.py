@@ -337,15 +337,17 @@ def cmd_convergence(args: argparse.Namespace) -> int:
     if args.sample:
         from natmetric.accuracy import DEFAULT_ACCURACY
 
-        rows = cv.sample(tols=(DEFAULT_ACCURACY,))
-        env, check = cv.envelopes(rows), cv.held(rows)
+        rows = cv.sample()  # calibration: the first 40 points of the paper preset
+        held_out = cv.sample(start=40, cells=(), tols=(DEFAULT_ACCURACY,))  # the next 40
+        env, check = cv.envelopes(rows), cv.held(held_out)
+        rows += held_out
         if args.json:
             print(json.dumps({"rows": rows, "envelopes": env, "default_accuracy": check}))
         else:
             for k, v in env.items():
                 print(f"{k} = {v:.3g}  (natmetric.accuracy: measured envelope x 1.25)")
             for k, v in check.items():
-                print(f"at --accuracy {DEFAULT_ACCURACY}: {k} = {v}")
+                print(f"at --accuracy {DEFAULT_ACCURACY}, 40 other cases: {k} = {v}")
         return 0
     if args.plot:
         _require_matplotlib()
@@ -575,7 +577,8 @@ def build_parser() -> argparse.ArgumentParser:
     cv.add_argument(
         "--sample",
         action="store_true",
-        help="measure the error envelopes of natmetric.accuracy over 40 cases of the box",
+        help="measure the error envelopes of natmetric.accuracy over 40 cases of the box "
+        "and check the default accuracy on 40 others (about 6 minutes)",
     )
     cv.set_defaults(func=cmd_convergence)
 

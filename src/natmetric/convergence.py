@@ -142,20 +142,21 @@ def orders(points: list[Point]) -> dict[tuple[str, str], list[float | None]]:
 
 def sample(
     n_cases: int = 40,
+    start: int = 0,
     cells=(10, 20, 40, 80, 160),
     ref_cells: int = 640,
     tols: tuple[float, ...] = (),
 ) -> list[dict]:
     """Errors of the steady alpha (against (z4), where the flow is steady) and of the
-    residual alpha (against ``ref_cells``) on the first ``n_cases`` Halton points of
-    the paper's box (natmetric.sweep.paper_preset, T* = 100), at each of ``cells`` and
+    residual alpha (against ``ref_cells``) on ``n_cases`` Halton points of the paper's
+    box from point ``start`` on (natmetric.sweep.paper_preset, T* = 100), at each of ``cells`` and
     at the cells natmetric.accuracy.cells_for picks for each of ``tols`` (rows with a
     "tol" entry: the check that the target holds)."""
     from natmetric.accuracy import cells_for
     from natmetric.sweep import paper_preset
 
     rows = []
-    for case in paper_preset(quick=False)[:n_cases]:
+    for case in paper_preset(quick=False)[start : start + n_cases]:
         ref = run_slope(_with(case, ref_cells), energy=False)
         grids = [(n, None) for n in cells] + [(cells_for(case.h, tol), tol) for tol in tols]
         for n, tol in grids:

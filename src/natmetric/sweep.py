@@ -219,6 +219,10 @@ def warm(schedules: tuple[str, ...] = ("step",)) -> None:
         column(name)
 
 
+#: seconds to wait for a Dask scheduler before giving up
+CONNECT_TIMEOUT = 10
+
+
 class SweepError(RuntimeError):
     """A sweep could not finish (the cases it finished are kept in its CSV)."""
 
@@ -253,17 +257,30 @@ def _local(todo, jobs, settle, write, retries):
             )
 
 
-def _dask(todo, address, settle, write, retries):
-    """Run ``todo`` on the Dask cluster at ``address``: every worker (also one that
-    joins or restarts later) compiles the kernels once before it takes a case, and a
-    case whose worker dies is rescheduled by Dask (``retries`` more times)."""
+def _connect(address: str):
+    """A Dask client for the scheduler at ``address`` (the `cluster` extra), or a clear
+    error before anything is written."""
     try:
-        from distributed import Client, WorkerPlugin
-        from distributed import as_completed as dask_completed
+        from distributed import Client
     except ImportError:
         raise NatmetricInputError(
             "--scheduler needs Dask distributed: pip install 'natmetric[cluster]'"
         ) from None
+    try:
+        return Client(address, timeout=f"{CONNECT_TIMEOUT}s")
+    except (OSError, TimeoutError) as exc:
+        raise SweepError(
+            f"cannot reach the Dask scheduler at {address!r} within {CONNECT_TIMEOUT} s "
+            f"({exc}); nothing was run"
+        ) from None
+
+
+def _dask(todo, client, settle, write, retries):
+    """Run ``todo`` on a Dask cluster: every worker (also one that joins or restarts
+    later) compiles the kernels once before it takes a case, and a case whose worker
+    dies is rescheduled by Dask (``retries`` more times)."""
+    from distributed import WorkerPlugin
+    from distributed import as_completed as dask_completed
 
     schedules = _schedules(todo)
 
@@ -273,7 +290,7 @@ def _dask(todo, address, settle, write, retries):
         def setup(self, worker):
             warm(schedules)
 
-    with Client(address, timeout="30s") as client:
+    with client:
         threads = set(client.nthreads().values())
         if threads - {1}:
             sys.stderr.write(
@@ -325,6 +342,7 @@ def run_sweep(
     elif out.exists() and not resume:
         out.unlink()
     todo = [c for c in cases if case_key(c) not in done]
+    client = _connect(scheduler) if scheduler and todo else None
     new_file = not out.exists()
     written = 0
     with open(out, "a", newline="") as fh:
@@ -343,8 +361,8 @@ def run_sweep(
             if progress:
                 progress(written, len(todo))
 
-        if todo and scheduler:
-            _dask(todo, scheduler, settle, write, retries)
+        if client is not None:
+            _dask(todo, client, settle, write, retries)
         elif todo:
             _local(todo, jobs, settle, write, retries)
     _sort(out, cases)
