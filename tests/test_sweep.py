@@ -201,3 +201,13 @@ def test_a_dask_worker_that_dies_mid_sweep_has_its_case_rescheduled(tmp_path):
     assert killed
     rows = _without_timing(out)
     assert [float(r["forcing"]) for r in rows] == [c.forcing for c in cases]
+
+
+def test_sweep_takes_a_source_or_a_preset_not_both(tmp_path, capsys):
+    out = str(tmp_path / "o.csv")
+    assert main(["sweep", "--out", out]) == 2
+    assert main(["sweep", "paper-quick", "--preset", "paper", "--out", out]) == 2
+    assert "one of them" in capsys.readouterr().err
+    assert main(["sweep", "--preset", "paper", "--accuracy", "2", "--out", out]) == 2
+    assert "--accuracy" in capsys.readouterr().err
+    assert not (tmp_path / "o.csv").exists()

@@ -1,21 +1,21 @@
 """Resolution from a target accuracy, from the measured convergence of the slope flow.
 
 The error of an observable against a converged run (640 cells) was measured on
-40 cases spread over the paper's box (``natmetric convergence --sample``, see
-natmetric.convergence and the README).  Two regimes bound it:
+80 cases spread over the paper's box (``natmetric convergence --sample``, see
+natmetric.convergence and the README).  Three bounds hold it:
 
-* the residual alpha after the switch-off in the unsteady regime
-  (sigma_Y/2 < rho G_x H < sigma_Y) is set by how sharply the grid carries the
-  interfering stress waves: its error grows with dz in units of l0,
-  |e| <= DZ_COEFF dz;
-* in the yield flow, and in thin layers, the error goes with the number of
-  cells across the layer: |e| <= CELLS_COEFF / cells^CELLS_ORDER for the
-  residual alpha and STEADY_COEFF / cells^2 for the steady alpha at the wall.
+* the residual alpha after the switch-off in the unsteady regime,
+  1/2 < x = rho G_x H / sigma_Y < 1: the waves that interfere to make it are
+  carried with an error that grows with dz (in l0), while the residual itself
+  vanishes as x falls to 1/2, so the relative error is
+  |e| <= UNSTEADY_COEFF dz / (x - 1/2) (x - 1/2 taken at least X_FLOOR - 1/2: closer
+  to 1/2 no relative target can be held, and the model holds the error of x = X_FLOOR);
+* elsewhere, in thin layers above all, the residual's error goes with the number
+  of cells across the layer: |e| <= CELLS_COEFF / cells^CELLS_ORDER;
+* the steady alpha at the wall: |e| <= STEADY_COEFF / cells^2.
 
-:func:`cells_for` takes the smallest number of cells that meets every bound.
-The envelopes are the largest measured error over the sample with a safety
-factor 1.25, for rho G_x H / sigma_Y >= 0.55: as rho G_x H falls to sigma_Y/2
-the residual alpha itself goes to zero and a relative error cannot be held.
+:func:`cells_for` takes the fewest cells that meet every bound.  The constants
+are the largest measured error times the grid factor, times 1.25.
 """
 
 from __future__ import annotations
@@ -34,10 +34,11 @@ DEFAULT_CFL = 0.95
 #: residual alpha): 3 %, the paper-sweep goal for the residual; the steady alpha is
 #: then within 0.1 % of (z4).
 DEFAULT_ACCURACY = 0.03
-#: the envelopes, from `natmetric convergence --sample` (0.941, 8.96, 1.26), rounded up
-DZ_COEFF = 0.95
+#: the envelopes, from `natmetric convergence --sample` (0.185, 8.96, 1.26), rounded up
+UNSTEADY_COEFF = 0.19
 CELLS_COEFF, CELLS_ORDER = 9.0, 1.5
 STEADY_COEFF = 1.3
+X_FLOOR = 0.55
 MIN_CELLS_ACCURATE, MAX_CELLS_ACCURATE = 16, 4000
 
 
@@ -50,19 +51,32 @@ def check_accuracy(tol: float) -> float:
     return float(tol)
 
 
-def predicted_error(h: float, cells: int) -> float:
-    """The measured error bound for a layer of thickness h (in l0) on ``cells`` cells."""
-    dz = h / cells
-    return max(DZ_COEFF * dz, CELLS_COEFF / cells**CELLS_ORDER, STEADY_COEFF / cells**2)
+def _unsteady(x: float | None) -> float | None:
+    """x - 1/2 for the unsteady regime (floored), None outside it."""
+    if x is None or not 0.5 < x < 1.0:
+        return None
+    return max(x - 0.5, X_FLOOR - 0.5)
 
 
-def cells_for(h: float, tol: float = DEFAULT_ACCURACY) -> int:
+def predicted_error(h: float, cells: int, x: float | None = None) -> float:
+    """The measured error bound for a layer of thickness h (in l0) on ``cells`` cells,
+    at x = rho G_x H / sigma_Y (None: not in the unsteady regime)."""
+    bounds = [CELLS_COEFF / cells**CELLS_ORDER, STEADY_COEFF / cells**2]
+    w = _unsteady(x)
+    if w is not None:
+        bounds.append(UNSTEADY_COEFF * (h / cells) / w)
+    return max(bounds)
+
+
+def cells_for(h: float, tol: float = DEFAULT_ACCURACY, x: float | None = None) -> int:
     """The fewest cells whose predicted error (:func:`predicted_error`) is at most ``tol``."""
     tol = check_accuracy(tol)
     n = max(
-        math.ceil(DZ_COEFF * h / tol),
         math.ceil((CELLS_COEFF / tol) ** (1.0 / CELLS_ORDER)),
         math.ceil(math.sqrt(STEADY_COEFF / tol)),
         MIN_CELLS_ACCURATE,
     )
+    w = _unsteady(x)
+    if w is not None:
+        n = max(n, math.ceil(UNSTEADY_COEFF * h / (tol * w)))
     return min(n, MAX_CELLS_ACCURATE)

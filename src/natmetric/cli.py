@@ -337,8 +337,8 @@ def cmd_convergence(args: argparse.Namespace) -> int:
     if args.sample:
         from natmetric.accuracy import DEFAULT_ACCURACY
 
-        rows = cv.sample()  # calibration: the first 40 points of the paper preset
-        held_out = cv.sample(start=40, cells=(), tols=(DEFAULT_ACCURACY,))  # the next 40
+        rows = cv.sample(n_cases=80)  # calibration: the first 80 points of the paper preset
+        held_out = cv.sample(start=80, cells=(), tols=(DEFAULT_ACCURACY,))  # the next 40
         env, check = cv.envelopes(rows), cv.held(held_out)
         rows += held_out
         if args.json:
@@ -577,8 +577,8 @@ def build_parser() -> argparse.ArgumentParser:
     cv.add_argument(
         "--sample",
         action="store_true",
-        help="measure the error envelopes of natmetric.accuracy over 40 cases of the box "
-        "and check the default accuracy on 40 others (about 6 minutes)",
+        help="measure the error envelopes of natmetric.accuracy over 80 cases of the box "
+        "and check the default accuracy on 40 others (about 10 minutes)",
     )
     cv.set_defaults(func=cmd_convergence)
 

@@ -158,7 +158,8 @@ def sample(
     rows = []
     for case in paper_preset(quick=False)[start : start + n_cases]:
         ref = run_slope(_with(case, ref_cells), energy=False)
-        grids = [(n, None) for n in cells] + [(cells_for(case.h, tol), tol) for tol in tols]
+        x = case.forcing / case.yield_
+        grids = [(n, None) for n in cells] + [(cells_for(case.h, tol, x), tol) for tol in tols]
         for n, tol in grids:
             r = run_slope(_with(case, n), energy=False)
             steady = ref.wall_steady and ref.flow_steady and ref.alpha_max_steady is not None
@@ -173,21 +174,22 @@ def sample(
     return rows
 
 
-def envelopes(rows: list[dict], safety: float = 1.25, x_min: float = 0.55) -> dict:
-    """The constants of natmetric.accuracy from :func:`sample`'s rows (largest error
-    times the grid factor, times ``safety``; residuals for x >= ``x_min``)."""
+def envelopes(rows: list[dict], safety: float = 1.25) -> dict:
+    """The constants of natmetric.accuracy from :func:`sample`'s rows: the largest
+    error times the grid factor, at 40 cells or more (20 for the steady alpha),
+    times ``safety``."""
+    from natmetric.accuracy import X_FLOOR
+
     rows = [r for r in rows if r.get("tol") is None]
-    res = [r for r in rows if r["residual_error"] is not None and r["x"] >= x_min]
-    unsteady = [r for r in res if r["x"] < 1.0]
+    res = [r for r in rows if r["residual_error"] is not None and r["cells"] >= 40]
+    unsteady = [r for r in res if X_FLOOR <= r["x"] < 1.0]
     flow = [r for r in res if r["x"] >= 1.0]
-    st = [r for r in rows if r["steady_error"] is not None]
+    st = [r for r in rows if r["steady_error"] is not None and r["cells"] >= 20]
     return {
-        "DZ_COEFF": safety * max(r["residual_error"] / r["dz"] for r in unsteady
-                                 if r["cells"] >= 40),
-        "CELLS_COEFF": safety * max(r["residual_error"] * r["cells"] ** 1.5 for r in flow
-                                    if r["cells"] >= 40),
-        "STEADY_COEFF": safety * max(r["steady_error"] * r["cells"] ** 2 for r in st
-                                     if r["cells"] >= 20),
+        "UNSTEADY_COEFF": safety * max(r["residual_error"] * (r["x"] - 0.5) / r["dz"]
+                                       for r in unsteady),
+        "CELLS_COEFF": safety * max(r["residual_error"] * r["cells"] ** 1.5 for r in flow),
+        "STEADY_COEFF": safety * max(r["steady_error"] * r["cells"] ** 2 for r in st),
     }  # fmt: skip
 
 

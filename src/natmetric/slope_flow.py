@@ -86,7 +86,8 @@ class SlopeCase:
             check_accuracy(self.accuracy)
         if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
             tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
-            object.__setattr__(self, "cells", cells_for(max(self.h, 0.0), tol))
+            x = self.forcing / self.yield_ if self.yield_ else None
+            object.__setattr__(self, "cells", cells_for(max(self.h, 0.0), tol, x))
         for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
             v = getattr(self, name)
             if not isinstance(v, int | float) or not math.isfinite(v):
