@@ -12,7 +12,10 @@ natmetric.convergence and the README).  Three bounds hold it:
   to 1/2 no relative target can be held, and the model holds the error of x = X_FLOOR);
 * elsewhere, in thin layers above all, the residual's error goes with the number
   of cells across the layer: |e| <= CELLS_COEFF / cells^CELLS_ORDER;
-* the steady alpha at the wall: |e| <= STEADY_COEFF / cells^2.
+* the steady alpha at the wall: |e| <= STEADY_COEFF / cells^2, once the flowing
+  layer under the yield surface, H (1 - 1/x) thick for x > 1, spans at least
+  FLOW_LAYER_CELLS cells (with less, the wall alpha near yield is off by 2 %:
+  h = 4, x = 1.02 at 45 cells; within 0.1 % at 90);
 
 :func:`cells_for` takes the fewest cells that meet every bound.  The constants
 are the largest measured error times the grid factor, times 1.25.
@@ -39,6 +42,7 @@ UNSTEADY_COEFF = 0.19
 CELLS_COEFF, CELLS_ORDER = 9.0, 1.5
 STEADY_COEFF = 1.3
 X_FLOOR = 0.55
+FLOW_LAYER_CELLS, FLOW_LAYER_FLOOR = 2.0, 0.02  # (1 - 1/x) is floored at 0.02
 MIN_CELLS_ACCURATE, MAX_CELLS_ACCURATE = 16, 4000
 
 
@@ -79,4 +83,6 @@ def cells_for(h: float, tol: float = DEFAULT_ACCURACY, x: float | None = None) -
     w = _unsteady(x)
     if w is not None:
         n = max(n, math.ceil(UNSTEADY_COEFF * h / (tol * w)))
+    if x is not None and x > 1.0:  # resolve the flowing layer under the yield surface
+        n = max(n, math.ceil(FLOW_LAYER_CELLS / max(1.0 - 1.0 / x, FLOW_LAYER_FLOOR) - 1e-9))
     return min(n, MAX_CELLS_ACCURATE)
