@@ -12,7 +12,8 @@ rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
   cheapest (cells, rtol) whose error against a converged run is no larger than
   the kernel's; its figure is the kernel's cell updates over the MOL wall time
   (cell updates per second at equal accuracy);
-* ``pyclaw``: reported as null unless clawpack is installed (it needs gfortran);
+* ``pyclaw``: reported as null, with the reason: clawpack has no wheels and needs
+  gfortran, so its peer could not be built or checked here and does not exist yet;
 * ``parallel_efficiency``: a sweep on 2 worker processes against 1 (warm pools).
 
 A cell update is one node advanced by one time step.  Each timing is the best of
@@ -161,12 +162,15 @@ def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
 
 
 def pyclaw_speed() -> dict:
-    """PyClaw's classic solver on the same system, when clawpack is installed."""
+    """PyClaw's figure: always null for now, with why (see the module docstring)."""
     try:
         import clawpack.pyclaw  # noqa: F401
     except ImportError:
         return {"pyclaw_cell_updates_per_s": None, "pyclaw": "clawpack not installed"}
-    return {"pyclaw_cell_updates_per_s": None, "pyclaw": "clawpack peer not implemented yet"}
+    return {
+        "pyclaw_cell_updates_per_s": None,
+        "pyclaw": "clawpack is installed, but natmetric has no PyClaw peer yet",
+    }
 
 
 def run(quick: bool = False) -> dict:

@@ -258,8 +258,9 @@ class SlopeResult:
     dt: float
     steps: int
     wall_seconds: float
-    #: early stopping (``settle=True``): when the forced flow was found steady and
-    #: when alpha was found frozen after the switch-off (None: ran the full time)
+    #: early stopping (``settle=True``): when the forced flow was found steady (the run
+    #: jumped to the switch-off) and when the untouched layer was found never to yield
+    #: (the run stopped); None: not cut short
     settled_at: float | None
     frozen_at: float | None
     times: np.ndarray = field(repr=False)
@@ -341,7 +342,8 @@ def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
 #:
 #: * steady flow: during the forcing, once the max of alpha, alpha at the wall and
 #:   U(H) each vary by at most SETTLE_TOLERANCE of their mean, the run jumps to the
-#:   switch-off (measured over the paper sweep: observables change by <= 1.1e-4);
+#:   switch-off (over the paper sweep, against full runs: steady alpha within 1.3e-4,
+#:   residual alpha within 7e-4);
 #: * an untouched layer: alpha = 0 everywhere keeps the layer homogeneous, and its
 #:   linear waves are periodic with period 4H.  Under the step forcing, alpha still 0
 #:   after the window (past the start-up overshoot at t = 2H, the largest stress the
