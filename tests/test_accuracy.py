@@ -47,3 +47,16 @@ def test_the_target_holds_where_the_residual_error_is_largest():
     assert err < DEFAULT_ACCURACY
     coarse = SlopeCase(**kw, cells=chosen.cells // 4)
     assert abs(run_slope(coarse, energy=False).alpha_max_residual / ref - 1) > err
+
+
+def test_slope_cli_takes_accuracy(capsys):
+    import json
+
+    from natmetric.cli import main
+
+    argv = ["slope", "--h", "2", "--forcing", "0.6", "--yield", "0.3", "--t-star", "5",
+            "--t-end", "10", "--accuracy", "0.1", "--json"]  # fmt: skip
+    assert main(argv) == 0
+    assert json.loads(capsys.readouterr().out)["cells"] == cells_for(2.0, 0.1, 2.0)
+    assert main([*argv[:-3], "--accuracy", "0.1", "--cells", "40"]) == 2
+    assert "not both" in capsys.readouterr().err
