@@ -26,16 +26,19 @@ def _write(path: Path, rows: list[dict], columns: list[str]) -> None:
         w.writerows(rows)
 
 
-def elastic_threshold(h: float = 3.0, yield_: float = 0.3, steps: int = 12) -> float:
+def elastic_threshold(
+    h: float = 3.0, yield_: float = 0.3, steps: int = 12, cells: int = 120
+) -> float:
     """Largest x = rho G_x H / sigma_Y (bisection) at which alpha stays exactly 0.
 
     The paper's threshold is x = 1/2: after the sudden start the elastic stress
-    at the wall overshoots to twice its static value.
+    at the wall overshoots to twice its static value.  One grid for every x (the
+    accuracy rule would refine as x nears 1/2 from above, not below).
     """
     lo, hi = 0.3, 0.7
 
     def creates_alpha(x: float) -> bool:
-        case = SlopeCase(h=h, forcing=x * yield_, yield_=yield_, t_star=50, t_end=50)
+        case = SlopeCase(h=h, forcing=x * yield_, yield_=yield_, t_star=50, t_end=50, cells=cells)
         return bool((run_slope(case).alpha_max > 0).any())
 
     if creates_alpha(lo) or not creates_alpha(hi):
