@@ -229,6 +229,7 @@ def test_the_elastic_threshold_sits_at_half_the_yield_stress():
         dict(h=0.3, forcing=0.4, yield_=0.2, t_star=200.0, t_end=400.0),  # steady, then frozen
         dict(h=0.3, forcing=0.08, yield_=0.2, t_star=100.0, t_end=200.0),  # elastic: frozen
         dict(h=4.0, forcing=0.5, yield_=0.2, t_star=100.0, t_end=200.0),  # rings: runs on
+        dict(h=0.3, forcing=0.4, yield_=0.2, t_star=100.0, t_end=100.0),  # settles at the end
     ],
 )
 def test_early_stopping_keeps_the_observables_and_saves_steps(kw):
@@ -239,6 +240,7 @@ def test_early_stopping_keeps_the_observables_and_saves_steps(kw):
         a, b = getattr(full, name), getattr(short, name)
         assert abs(b - a) <= 2e-3 * abs(a) + 1e-12, name
     assert short.regime == full.regime
+    assert short.residual_steady == full.residual_steady
     assert np.isfinite(short.snapshots).all()  # the skipped part holds the settled state
     if short.settled_at is not None or short.frozen_at is not None:
         assert short.steps < full.steps

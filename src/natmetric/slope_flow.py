@@ -498,7 +498,7 @@ def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
             and _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE)
         ):
             settled_at = t_now
-            skipped = (snap_steps > n) & (snap_steps < n_off)
+            skipped = (snap_steps > n) & (snap_steps <= n_off)
             snaps[skipped] = q
             n = n_off
     return status, done, settled_at, frozen_at
