@@ -134,9 +134,7 @@ def run_slope3d(case: SlopeCase, compare_2d: bool = True) -> Slope3DResult:
         late = t >= case.t_end - 0.25 * (case.t_end - case.t_star) - 1e-9
         rests = np.array([at_rest(s) for s in snaps[late]])
         change = float(np.abs(rests - rests[-1]).max())
-        energy = dict(zip(col.kernel.BUDGET, (float(b) for b in run.budget), strict=True))
-        stored = energy["kinetic"] + energy["elastic"]
-        energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
+        energy = run.energy(col.kernel.BUDGET)
     a2f = a2r = n1_2d = None
     if compare_2d and ok:
         r2 = run_slope(case)

@@ -388,6 +388,16 @@ class ColumnRun:
     def ok(self) -> bool:
         return self.status == OK
 
+    def energy(self, names: tuple[str, ...]) -> dict:
+        """The budget by name (the kernel's BUDGET) with work - dissipation - kinetic -
+        elastic as "balance_residual"; empty for a failed run or one without budget."""
+        if not self.ok or not self.budget.size:
+            return {}
+        energy = dict(zip(names, (float(b) for b in self.budget), strict=True))
+        stored = energy["kinetic"] + energy["elastic"]
+        energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
+        return energy
+
 
 def _settled(times, rows, t_now: float, window: float, tol: float) -> bool:
     """Every row of ``rows`` varies by at most ``tol`` of its mean over [t_now - window, t_now]."""
@@ -520,7 +530,7 @@ def run_slope(
     k = col.kernel
     run = integrate_column(case, col, snapshot_times, settle=settle, energy=energy)
     n, dt, t_window = case.cells, run.dt, 0.75 * case.t_star
-    snaps, p_on, budget = run.snapshots, run.p_on, run.budget
+    snaps, p_on = run.snapshots, run.p_on
     wanted = list(run.snapshot_times)
     ok = run.ok
     # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
@@ -547,11 +557,7 @@ def run_slope(
         frozen = np.nonzero(nu == 0)[0]
         if (nu > 0).any() and frozen.size:
             y_height = float(zeta[frozen[0]])
-    energy = {}
-    if ok and budget.size:
-        energy = dict(zip(k.BUDGET, (float(b) for b in budget), strict=True))
-        stored = energy["kinetic"] + energy["elastic"]
-        energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
+    energy = run.energy(k.BUDGET)
     zY, amax_steady = steady_prediction(case) if not shaken else (None, None)
     if not ok:
         regime = "runaway"
