@@ -4,7 +4,7 @@ Every peer integrates the same slope case in yield flow (h = 2,
 rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
 (natmetric.peers), so the ratios hold on a noisy, shared machine:
 
-* ``kernel``: the generated kernel through natmetric.solver (as a sweep runs it,
+* ``kernel``: the generated kernel through natmetric.numerics.richtmyer (as a sweep runs it,
   without the energy budget), one core;
 * ``hand``: the same scheme written by hand in one numba loop (the speed to match);
 * ``numpy``: the scheme vectorized with numpy on the generated rates_numpy;

@@ -20,7 +20,7 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.solver import OK, STATUS, make_ode_integrator
+from natmetric.numerics.problem import OK, STATUS, OdeProblem
 
 VARIANTS = ("coulomb", "bingham", "unified")
 DEFAULTS = {
@@ -69,7 +69,7 @@ def _integrator(variant: str):
     from natmetric.generated import brick_bingham_kernel, brick_unified_kernel
 
     k = {"bingham": brick_bingham_kernel, "unified": brick_unified_kernel}[variant]
-    return k, make_ode_integrator(k.rates_into)
+    return k, k.integrate_ode
 
 
 def _slip_events(speed: np.ndarray, rising: np.ndarray, tilt_rate: float) -> int:
@@ -133,7 +133,9 @@ def run_brick(variant: str, **params: float) -> BrickResult:
     every = max(1, round(0.1 / DT))  # every 0.1 time units: a slip lasts about pi
     history = np.full((len(k.FIELDS), n_steps // every + 1), np.nan)
     q = np.zeros(len(k.FIELDS))
-    status, _ = integrate(q, DT, n_steps, up, down, np.array([t_turn]), every, history, 1e6)
+    status, _ = integrate(
+        q, OdeProblem(DT, up, down, 0, np.array([t_turn]), every, 1e6), n_steps, history
+    )
     ok = status == OK
     h = history[:, np.isfinite(history[0])]
     fields = dict(zip(k.FIELDS, h, strict=True))

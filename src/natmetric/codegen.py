@@ -11,6 +11,7 @@ committed file differs from what the symbolic layer generates now.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,9 @@ from sympy.printing.pycode import PythonCodePrinter
 from natmetric.kernel_spec import KernelSpec
 
 GENERATED_DIR = Path(__file__).parent / "generated"
-GENERATOR_VERSION = "2"
+GENERATOR_VERSION = "3"
+#: Marks where a numerics template's copied part starts.
+TEMPLATE_MARKER = "# --- copied into generated modules below this line ---"
 
 
 @dataclass(frozen=True)
@@ -94,12 +97,38 @@ def characteristic_speed(spec: KernelSpec) -> sp.Expr:
     return nonzero[0] if len(set(nonzero)) == 1 or len(nonzero) == 1 else sp.Max(*nonzero)
 
 
+def has_gradients(spec: KernelSpec) -> bool:
+    """Whether the rates hold d/dzeta terms: a column scene (Richtmyer), else 0-D (RK4)."""
+    d_syms = {spec.symbol(f"d_{f}") for f in spec.fields}
+    return any(r.free_symbols & d_syms for r in spec.rates)
+
+
+def template(module) -> list[str]:
+    """The lines of a numerics template below its marker (see natmetric.numerics)."""
+    text = inspect.getsource(module)
+    if TEMPLATE_MARKER not in text:
+        raise ValueError(f"{module.__name__} has no template marker")
+    return text.split(TEMPLATE_MARKER, 1)[1].strip("\n").splitlines()
+
+
+def _integrator(spec: KernelSpec) -> list[str]:
+    """The integrator for the spec: the schedules and the Richtmyer column template,
+    or RK4 for a 0-D scene, with the constants they use written out (so the file,
+    and with it numba's on-disk cache, changes whenever they do)."""
+    from natmetric.numerics import problem, richtmyer, rk4, schedules
+
+    names = ("OK", "NON_FINITE", "RUNAWAY", "CFL_EXCEEDED", "CFL_LIMIT", "CHECK_EVERY")
+    consts = [f"{n} = {getattr(problem, n)!r}" for n in names]
+    body = template(richtmyer if has_gradients(spec) else rk4)
+    return ["", "", "# --- the integrator (natmetric.numerics templates) ---", "", *consts,
+            "", *template(schedules), "", "", *body]  # fmt: skip
+
+
 def _interior(spec: KernelSpec) -> list[str]:
     """``interior(q, half, new, dz, dt, p)``: both Richtmyer stages at the midpoints
-    and interior nodes (natmetric.solver), the fields unrolled into scalars so the
-    inner loops hold no small arrays; only for scenes with d/dzeta terms."""
-    d_syms = {spec.symbol(f"d_{f}") for f in spec.fields}
-    if not any(r.free_symbols & d_syms for r in spec.rates):
+    and interior nodes (natmetric.numerics.richtmyer), the fields unrolled into
+    scalars so the inner loops hold no small arrays; only for column scenes."""
+    if not has_gradients(spec):
         return []
     fs = spec.fields
     rows = [f"    q_{f}, h_{f}, n_{f} = q[{k}], half[{k}], new[{k}]" for k, f in enumerate(fs)]
@@ -117,10 +146,10 @@ def _interior(spec: KernelSpec) -> list[str]:
     return [
         "",
         "",
-        "@njit",
+        "@njit(cache=True)",
         "def interior(q, half, new, dz, dt, p):",
         '    """Richtmyer\'s half step at the midpoints and full step at the interior',
-        '    nodes, fields unrolled (natmetric.solver closes the boundary nodes)."""',
+        '    nodes, fields unrolled (richtmyer_step closes the boundary nodes)."""',
         "    nn = q.shape[1]",
         *rows,
         "    for j in range(nn - 1):",
@@ -148,6 +177,7 @@ def render(spec: KernelSpec) -> str:
         "import math",
         "",
         "import numpy",
+        "import numpy as np",
         "",
         "from natmetric.jit import njit",
         "",
@@ -158,7 +188,7 @@ def render(spec: KernelSpec) -> str:
         f"SOURCE_SHA256 = {spec.digest()!r}",
         "",
         "",
-        "@njit",
+        "@njit(cache=True)",
         f"def rates({args}):",
         '    """Time derivatives of the fields at one point (compiled)."""',
     ]
@@ -174,7 +204,7 @@ def render(spec: KernelSpec) -> str:
     lines += [
         "",
         "",
-        "@njit",
+        "@njit(cache=True)",
         "def rates_into(q, dq, p, out):",
         '    """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""',
         f"    r = rates({call})",
@@ -184,7 +214,7 @@ def render(spec: KernelSpec) -> str:
     lines += [
         "",
         "",
-        "@njit",
+        "@njit(cache=True)",
         "def wave_speed(q, p):",
         '    """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""',
     ]
@@ -197,7 +227,7 @@ def render(spec: KernelSpec) -> str:
         f"BUDGET_KINDS = {tuple(k for _, _, k in spec.budget)!r}",
         "",
         "",
-        "@njit",
+        "@njit(cache=True)",
         "def budget_into(q, p, out):",
         '    """Energy densities at a node, in the order of BUDGET."""',
     ]
@@ -225,6 +255,10 @@ def render(spec: KernelSpec) -> str:
         '    """The same on numpy arrays: the plain reference for the compiled kernel."""',
     ]
     lines += _body(spec, npy)
+    for name, fargs_cf, expr, doc in spec.closed_forms:
+        lines += ["", "", f"def {name}({', '.join(fargs_cf)}):", f'    """{doc}"""']
+        lines += [f"    return {py.doprint(expr)}"]
+    lines += _integrator(spec)
     return "\n".join(lines) + "\n"
 
 

@@ -37,6 +37,9 @@ class KernelSpec:
     source: str = ""
     #: the field values at rest (the initial state); empty: all zero
     initial: tuple[float, ...] = ()
+    #: closed forms the scene reports beside its runs, printed as plain-math functions
+    #: so that a run loads no sympy: (name, argument names, expression, docstring)
+    closed_forms: tuple[tuple[str, tuple[str, ...], sp.Expr, str], ...] = ()
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -59,6 +62,9 @@ class KernelSpec:
             h.update(sp.srepr(expr).encode())
         if self.initial:
             h.update(repr(self.initial).encode())
+        for name, args, expr, _ in self.closed_forms:
+            h.update(f"{name}{args}".encode())
+            h.update(sp.srepr(expr).encode())
         return h.hexdigest()
 
     def rest_state(self) -> tuple[float, ...]:

@@ -1,7 +1,7 @@
 """Independent implementations of the slope's Richtmyer scheme: the benchmark's peers.
 
 natmetric's solver runs the *generated* kernel through the generic column
-integrator (natmetric.solver).  To measure what that generality costs, and to
+integrator (natmetric.numerics.richtmyer).  To measure what that generality costs, and to
 check it, the same scheme on the same grid is written here three more ways:
 
 * :func:`hand_integrate`: the slope's (eqs:1D) written by hand into one numba
@@ -46,7 +46,7 @@ def _one_sided(v, side, dz):
 
 @njit
 def hand_integrate(q, dz, dt, n_steps, force, yield_, t_off):
-    """Richtmyer steps on q in place, exactly the scheme of natmetric.solver."""
+    """Richtmyer steps on q in place, exactly the scheme of natmetric.numerics.richtmyer."""
     a, s, u = q[0], q[1], q[2]
     nn = a.shape[0]
     ha, hs, hu = np.empty(nn - 1), np.empty(nn - 1), np.empty(nn - 1)
@@ -103,7 +103,7 @@ def _np_one_sided(q: np.ndarray, side: int, dz: float) -> np.ndarray:
 
 
 def numpy_integrate(q, dz, dt, n_steps, force, yield_, t_off, rates_numpy=None):
-    """The Richtmyer scheme of natmetric.solver vectorized over the nodes with numpy,
+    """The Richtmyer scheme of natmetric.numerics.richtmyer vectorized over the nodes with numpy,
     on the generated ``rates_numpy`` (the reference the compiled kernel must match)."""
     if rates_numpy is None:
         from natmetric.generated.slope_kernel import rates_numpy

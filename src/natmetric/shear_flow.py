@@ -18,7 +18,7 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.solver import OK, STATUS, make_ode_integrator
+from natmetric.numerics.problem import OK, STATUS, OdeProblem
 
 DT = 0.005  # tau0; RK4
 STEADY_TOLERANCE = 1e-9  # relative change of sigma~ over the last tau0
@@ -28,7 +28,7 @@ STEADY_TOLERANCE = 1e-9  # relative change of sigma~ over the last tau0
 def _kernel():
     from natmetric.generated import shear_kernel as k
 
-    return k, make_ode_integrator(k.rates_into)
+    return k, k.integrate_ode
 
 
 @dataclass(frozen=True)
@@ -74,7 +74,9 @@ def run_shear(shear_rate: float, yield_: float, t_end: float | None = None) -> S
     history = np.full((2, n_steps // every + 1), np.nan)
     q = np.zeros(2)
     p = np.array([shear_rate, yield_])
-    status, _ = integrate(q, DT, n_steps, p, p, np.array([np.inf]), every, history, 1e6)
+    status, _ = integrate(
+        q, OdeProblem(DT, p, p, 0, np.array([np.inf]), every, 1e6), n_steps, history
+    )
     if status != OK:
         return ShearResult(shear_rate, yield_, STATUS[status], False, *([None] * 6))
     a, s = q
@@ -118,7 +120,7 @@ def _stress_kernel():
     plain = rate.subs({sp.Function("alpha")(T): a, sp.Function("sigma")(T): s, sy.nu: nu})
     if plain.free_symbols - {a, s, nu}:
         raise ArithmeticError(f"unexpected symbols in the imposed-stress rate: {plain}")
-    return k, make_ode_integrator(k.rates_into), sp.lambdify((a, s, nu), plain, "math")
+    return k, k.integrate_ode, sp.lambdify((a, s, nu), plain, "math")
 
 
 @dataclass(frozen=True)
@@ -152,7 +154,7 @@ def run_stress(stress: float, yield_: float, t_end: float = 2000.0) -> StressRes
     history = np.full((1, n_steps // every + 1), np.nan)
     q = np.zeros(1)
     p = np.array([stress, yield_])
-    integrate(q, DT, n_steps, p, p, np.array([np.inf]), every, history, 1e6)
+    integrate(q, OdeProblem(DT, p, p, 0, np.array([np.inf]), every, 1e6), n_steps, history)
     a = float(q[0])
     with np.errstate(divide="ignore", invalid="ignore"):  # Eps = 0 at zero stress
         aux = k.aux_numpy(np.array(a), stress, yield_)

@@ -24,6 +24,7 @@ from functools import cache
 
 import numpy as np
 
+from natmetric.numerics.problem import STATUS
 from natmetric.slope_flow import (
     SlopeCase,
     _window_stats,
@@ -33,7 +34,6 @@ from natmetric.slope_flow import (
     run_slope,
     summarize,
 )
-from natmetric.solver import STATUS
 
 SNAPSHOT_INTERVAL = 0.5  # tau0 between stored profiles
 SUMMARY_FIELDS = (

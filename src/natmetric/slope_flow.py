@@ -4,7 +4,7 @@ A :class:`SlopeCase` is the paper's nondimensional triple (h = H/l0,
 forcing = rho G_x H / S, yield_ = sigma_Y / S) with the forcing time T* and
 the end time (in tau0 = eta_p/S), plus the resolution.  :func:`run_slope`
 integrates the generated kernel (natmetric.generated.slope_kernel) with the
-Richtmyer scheme of natmetric.solver from (alpha, sigma~, U) = (0, 0, 0), the
+Richtmyer scheme of natmetric.numerics.richtmyer from (alpha, sigma~, U) = (0, 0, 0), the
 forcing on for 0 < t < T* and off after, and returns the observables the paper
 reports (section IV E).
 """
@@ -20,14 +20,7 @@ import numpy as np
 
 from natmetric.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
 from natmetric.errors import NatmetricInputError
-from natmetric.solver import (
-    CFL_LIMIT,
-    OK,
-    STATUS,
-    make_integrator,
-    sine_schedule,
-    step_schedule,
-)
+from natmetric.numerics.problem import CFL_LIMIT, OK, STATUS, ColumnProblem, ColumnRecord
 
 MIN_CELLS = 8
 #: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
@@ -154,12 +147,13 @@ def _flag(name: str) -> str:
 
 @dataclass(frozen=True)
 class Column:
-    """A generated column kernel (the 2-D or the 3-D slope) compiled for one forcing
-    schedule, with its boundary fields: U = 0 at the wall (BC1) and the shear stress
-    zero at the free surface (BC2)."""
+    """A generated column kernel (the 2-D or the 3-D slope) with its forcing schedule and
+    boundary fields: U = 0 at the wall (BC1) and the shear stress zero at the free
+    surface (BC2).  The module's ``integrate_column`` is compiled once and cached on
+    disk by numba, so a new process only loads it."""
 
     kernel: object  # the generated module
-    integrate: object
+    schedule: int  # index into the module's SCHEDULES
     kinds: np.ndarray
     wall_field: int
     surface_field: int
@@ -167,66 +161,43 @@ class Column:
 
 @cache
 def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "sigma") -> Column:
-    """The generated ``module`` and its compiled integrator for a forcing schedule
-    ("step": on until T*; "sine": sin(omega t) until T*), compiled here once;
-    ``shear`` names the field that vanishes at the free surface."""
+    """The generated ``module`` for a forcing schedule ("step": on until T*; "sine":
+    sin(omega t) until T*), its integrator compiled (or loaded from numba's cache)
+    here once; ``shear`` names the field that vanishes at the free surface."""
     import importlib
 
     k = importlib.import_module(f"natmetric.generated.{module}")
-    fn = {"step": step_schedule, "sine": sine_schedule}[schedule]
-    integrate = make_integrator(
-        k.rates_into, k.wave_speed, k.budget_into, fn, getattr(k, "interior", None)
-    )
     kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
-    col = Column(k, integrate, kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
+    col = Column(k, k.SCHEDULES.index(schedule), kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
     # a tiny run compiles everything, so that wall_seconds measures integration only
     nf = len(k.FIELDS)
     _call(
         col,
         np.tile(np.array(k.INITIAL)[:, None], (1, 9)),
-        0.1,
-        0.05,
-        0,
-        2,
-        np.zeros(2),
-        np.zeros(2),
-        np.array([0.05, 1.0]),
-        1,
-        np.zeros((2, 3)),
-        np.zeros(0, dtype=np.int64),
-        np.zeros((0, nf, 9)),
-        budget=np.zeros(len(kinds)),
+        (0.1, 0.05, np.zeros(2), np.zeros(2), np.array([0.05, 1.0])),
+        (0, 2),
+        ColumnRecord(
+            1,
+            0,
+            np.zeros((2, 3)),
+            np.zeros(0, dtype=np.int64),
+            np.zeros((0, nf, 9)),
+            kinds,
+            np.zeros(len(kinds)),
+        ),
     )
     return col
 
 
-def _call(
-    col: Column, q, dz, dt, n0, n_steps, p_on, p_off, sched, sample_every, history, *snap, budget
-):
-    """Steps n0 .. n0 + n_steps with the slope's boundary conditions (see :class:`Column`);
-    adds to ``budget`` (empty: no energy densities)."""
-    status, done = col.integrate(
-        q,
-        dz,
-        dt,
-        n0,
-        n_steps,
-        p_on,
-        p_off,
-        sched,
-        col.wall_field,
-        0.0,
-        col.surface_field,
-        0.0,
-        sample_every,
-        0,
-        history,
-        *snap,
+def _call(col: Column, q, fixed: tuple, window: tuple[int, int], rec: ColumnRecord):
+    """Steps n0 .. n0 + n_steps (``window``) with the slope's boundary conditions (see
+    :class:`Column`); ``fixed`` = (dz, dt, p_on, p_off, sched).  Returns (status, done)."""
+    dz, dt, p_on, p_off, sched = fixed
+    problem = ColumnProblem(
+        dz, dt, p_on, p_off, col.schedule, sched, col.wall_field, 0.0, col.surface_field, 0.0,
         RUNAWAY_LIMIT,
-        col.kinds[: len(budget)],
-        budget,
-    )
-    return status, done
+    )  # fmt: skip
+    return col.kernel.integrate_column(q, problem, window[0], window[1], rec)
 
 
 @dataclass
@@ -305,26 +276,14 @@ def regime_of(forcing: float, yield_: float) -> str:
     return "steady-yield"
 
 
-@cache
-def _steady():
-    import sympy as sp
-
-    from natmetric.scenes.slope import steady_solution
-
-    sol = steady_solution()
-    _, H, q, Y = sol.symbols
-    return (
-        sp.lambdify((H, q, Y), sol.zeta_yield, "math"),
-        sp.lambdify((q,), sol.alpha_max, "math"),
-    )
-
-
 def steady_prediction(case: SlopeCase) -> tuple[float | None, float | None]:
     """(zeta_Y, max alpha) of the analytic steady solution (z2)-(z4); None below yield."""
     if not case.yield_ < case.forcing < 1:
         return None, None
-    zeta_Y, alpha_max = _steady()
-    return max(0.0, zeta_Y(case.h, case.forcing, case.yield_)), alpha_max(case.forcing)
+    from natmetric.generated import slope_kernel as k
+
+    zeta_Y = k.zeta_yield(case.h, case.forcing, case.yield_)
+    return max(0.0, zeta_Y), k.alpha_max_steady(case.forcing)
 
 
 def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
@@ -442,15 +401,16 @@ def integrate_column(
     p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
     p_off = np.array([0.0, case.yield_])
     budget = np.zeros(len(col.kinds) if energy else 0)
-    fixed = (p_on, p_off, sched, sample_every, history, snap_steps, snaps)
+    fixed = (dz, dt, p_on, p_off, sched)
+    rec = ColumnRecord(sample_every, 0, history, snap_steps, snaps, col.kinds[: len(budget)],
+                       budget)  # fmt: skip
     t0 = time.perf_counter()
     if not settle:
-        status, done = _call(col, q, dz, dt, 0, n_steps, *fixed, budget=budget)
+        status, done = _call(col, q, fixed, (0, n_steps), rec)
         settled_at = frozen_at = None
     else:
-        status, done, settled_at, frozen_at = _settling(
-            case, col, q, dz, dt, n_steps, n_off, fixed, budget, times
-        )
+        status, done, settled_at, frozen_at = _settling(case, col, q, fixed, (n_steps, n_off),
+                                                        rec, times)  # fmt: skip
     wall = time.perf_counter() - t0
     valid = np.isfinite(history[0])
     return ColumnRun(
@@ -470,9 +430,14 @@ def integrate_column(
     )
 
 
-def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
-    """The chunked integration behind ``integrate_column(settle=True)``."""
-    _, _, _, sample_every, history, snap_steps, snaps = fixed
+def _settling(case, col, q, fixed, steps, rec, times):
+    """The chunked integration behind ``integrate_column(settle=True)``; ``steps`` =
+    (n_steps, n_off)."""
+    dt = fixed[1]
+    n_steps, n_off = steps
+    sample_every, history, snap_steps, snaps = (
+        rec.sample_every, rec.history, rec.snap_steps, rec.snaps
+    )  # fmt: skip
     window = settle_window(case)
     chunk = sample_every * max(1, round(SETTLE_CHUNK / (sample_every * dt)))
     u_row = 2 + col.wall_field
@@ -480,7 +445,7 @@ def _settling(case, col, q, dz, dt, n_steps, n_off, fixed, budget, times):
     status, yielded = OK, False
     while n < n_steps:
         end = min(n_steps, n + chunk, n_off if n < n_off else n_steps)
-        status, k = _call(col, q, dz, dt, n, end - n, *fixed, budget=budget)
+        status, k = _call(col, q, fixed, (n, end - n), rec)
         done += k
         n = end
         if status != OK:

@@ -212,8 +212,9 @@ def _schedules(cases: list[SlopeCase]) -> tuple[str, ...]:
 def warm(schedules: tuple[str, ...] = ("step",)) -> None:
     """Compile the slope kernels in this process before any case runs.
 
-    numba compiles once per process (natmetric's kernels are compiled in memory,
-    never cached on disk, so no two processes ever write one cache); warming each
+    Each process loads the generated integrators once, from numba's on-disk cache
+    (compiling them when it is cold; numba writes cache files to a temporary name and
+    renames them, so processes sharing it never read a partial file); warming each
     worker first means no case pays for it and no two threads compile at once."""
     for name in schedules:
         column(name)

@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.brick.unified_spec.
 Symbolic input sha256: 6c92aa196f40150b40f3df4023d1577cbe4885613d1fb225be77ac37eea797d3
-Generator version: 2
+Generator version: 3
 
 Duran's brick by the unified equation (h4): fields x, v, theta; m = G = k = 1;
 nu = c (s0 + (1 - s0) min(1, |v|/v_eps)), s0 = max(0, 1 - mu_s N/|F|).
@@ -12,6 +12,7 @@ nu = c (s0 + (1 - s0) min(1, |v|/v_eps)), s0 = max(0, 1 - mu_s N/|F|).
 import math
 
 import numpy
+import numpy as np
 
 from natmetric.jit import njit
 
@@ -22,7 +23,7 @@ INITIAL = (0.0, 0.0, 0.0)
 SOURCE_SHA256 = '6c92aa196f40150b40f3df4023d1577cbe4885613d1fb225be77ac37eea797d3'
 
 
-@njit
+@njit(cache=True)
 def rates(x, v, theta, d_x, d_v, d_theta, tilt_rate, c, mu_s, v_eps):
     """Time derivatives of the fields at one point (compiled)."""
     F = -x + math.sin(theta)
@@ -34,7 +35,7 @@ def rates(x, v, theta, d_x, d_v, d_theta, tilt_rate, c, mu_s, v_eps):
     return r_x, r_v, r_theta
 
 
-@njit
+@njit(cache=True)
 def rates_into(q, dq, p, out):
     """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""
     r = rates(q[0], q[1], q[2], dq[0], dq[1], dq[2], p[0], p[1], p[2], p[3])
@@ -43,7 +44,7 @@ def rates_into(q, dq, p, out):
     out[2] = r[2]
 
 
-@njit
+@njit(cache=True)
 def wave_speed(q, p):
     """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""
     return 0
@@ -53,7 +54,7 @@ BUDGET = ()
 BUDGET_KINDS = ()
 
 
-@njit
+@njit(cache=True)
 def budget_into(q, p, out):
     """Energy densities at a node, in the order of BUDGET."""
     return
@@ -76,3 +77,64 @@ def rates_numpy(x, v, theta, d_x, d_v, d_theta, tilt_rate, c, mu_s, v_eps):
     r_v = nu*(F/c - v)
     r_theta = tilt_rate
     return r_x, r_v, r_theta
+
+
+# --- the integrator (natmetric.numerics templates) ---
+
+OK = 0
+NON_FINITE = 1
+RUNAWAY = 2
+CFL_EXCEEDED = 3
+CFL_LIMIT = 1.0
+CHECK_EVERY = 8
+
+#: step: on for t < s[0] (the slope's switch-off at T*); sine: sin(s[1] t) for
+#: t < s[0], 0 after (a layer shaken at angular frequency s[1]).
+SCHEDULES = ("step", "sine")
+
+
+@njit(cache=True)
+def schedule(kind, t, s):
+    """The forcing factor f(t) of SCHEDULES[kind] with parameters s."""
+    if kind == 0:
+        return 1.0 if t < s[0] else 0.0
+    if kind == 1:
+        return math.sin(s[1] * t) if t < s[0] else 0.0
+    return math.nan
+
+
+@njit(cache=True)
+def integrate_ode(q, pr, n_steps, history):
+    """n_steps RK4 steps of the fields q in place -> (status, steps done); q is
+    copied into history[:, k] every pr.sample_every steps."""
+    nf = q.shape[0]
+    dt = pr.dt
+    dq = np.zeros(nf)  # a homogeneous scene has no gradients
+    p = np.zeros(pr.p_on.shape[0])
+    stages = np.zeros((5, nf))
+    k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+    for n in range(n_steps + 1):
+        if n % pr.sample_every == 0:
+            history[:, n // pr.sample_every] = q
+        if n == n_steps:
+            break
+        factor = schedule(pr.schedule, (n + 0.5) * dt, pr.sched)
+        for k in range(p.shape[0]):
+            p[k] = pr.p_off[k] + factor * (pr.p_on[k] - pr.p_off[k])
+        rates_into(q, dq, p, k1)
+        for f in range(nf):
+            tmp[f] = q[f] + 0.5 * dt * k1[f]
+        rates_into(tmp, dq, p, k2)
+        for f in range(nf):
+            tmp[f] = q[f] + 0.5 * dt * k2[f]
+        rates_into(tmp, dq, p, k3)
+        for f in range(nf):
+            tmp[f] = q[f] + dt * k3[f]
+        rates_into(tmp, dq, p, k4)
+        for f in range(nf):
+            q[f] += dt * (k1[f] + 2.0 * k2[f] + 2.0 * k3[f] + k4[f]) / 6.0
+            if not np.isfinite(q[f]):
+                return NON_FINITE, n + 1
+            if abs(q[f]) > pr.limit:
+                return RUNAWAY, n + 1
+    return OK, n_steps

@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.shear.kernel_spec.
 Symbolic input sha256: 5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19
-Generator version: 2
+Generator version: 3
 
 Simple shear r = (xi + gamma(t) zeta, zeta) at a constant shear rate: d_t alpha and
 d_t sigma~ from (d7), (r3), (e6), nondimensional (S = eta_p = 1).
@@ -12,6 +12,7 @@ d_t sigma~ from (d7), (r3), (e6), nondimensional (S = eta_p = 1).
 import math
 
 import numpy
+import numpy as np
 
 from natmetric.jit import njit
 
@@ -22,7 +23,7 @@ INITIAL = (0.0, 0.0)
 SOURCE_SHA256 = '5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19'
 
 
-@njit
+@njit(cache=True)
 def rates(alpha, sigma, d_alpha, d_sigma, shear_rate, yield_stress):
     """Time derivatives of the fields at one point (compiled)."""
     em = math.expm1(alpha)
@@ -33,7 +34,7 @@ def rates(alpha, sigma, d_alpha, d_sigma, shear_rate, yield_stress):
     return r_alpha, r_sigma
 
 
-@njit
+@njit(cache=True)
 def rates_into(q, dq, p, out):
     """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""
     r = rates(q[0], q[1], dq[0], dq[1], p[0], p[1])
@@ -41,7 +42,7 @@ def rates_into(q, dq, p, out):
     out[1] = r[1]
 
 
-@njit
+@njit(cache=True)
 def wave_speed(q, p):
     """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""
     return 0
@@ -51,7 +52,7 @@ BUDGET = ()
 BUDGET_KINDS = ()
 
 
-@njit
+@njit(cache=True)
 def budget_into(q, p, out):
     """Energy densities at a node, in the order of BUDGET."""
     return
@@ -73,3 +74,64 @@ def rates_numpy(alpha, sigma, d_alpha, d_sigma, shear_rate, yield_stress):
     r_alpha = -nu*(2*em - eps)/(eps + 2)
     r_sigma = -nu*sigma + shear_rate/(em + 1)
     return r_alpha, r_sigma
+
+
+# --- the integrator (natmetric.numerics templates) ---
+
+OK = 0
+NON_FINITE = 1
+RUNAWAY = 2
+CFL_EXCEEDED = 3
+CFL_LIMIT = 1.0
+CHECK_EVERY = 8
+
+#: step: on for t < s[0] (the slope's switch-off at T*); sine: sin(s[1] t) for
+#: t < s[0], 0 after (a layer shaken at angular frequency s[1]).
+SCHEDULES = ("step", "sine")
+
+
+@njit(cache=True)
+def schedule(kind, t, s):
+    """The forcing factor f(t) of SCHEDULES[kind] with parameters s."""
+    if kind == 0:
+        return 1.0 if t < s[0] else 0.0
+    if kind == 1:
+        return math.sin(s[1] * t) if t < s[0] else 0.0
+    return math.nan
+
+
+@njit(cache=True)
+def integrate_ode(q, pr, n_steps, history):
+    """n_steps RK4 steps of the fields q in place -> (status, steps done); q is
+    copied into history[:, k] every pr.sample_every steps."""
+    nf = q.shape[0]
+    dt = pr.dt
+    dq = np.zeros(nf)  # a homogeneous scene has no gradients
+    p = np.zeros(pr.p_on.shape[0])
+    stages = np.zeros((5, nf))
+    k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+    for n in range(n_steps + 1):
+        if n % pr.sample_every == 0:
+            history[:, n // pr.sample_every] = q
+        if n == n_steps:
+            break
+        factor = schedule(pr.schedule, (n + 0.5) * dt, pr.sched)
+        for k in range(p.shape[0]):
+            p[k] = pr.p_off[k] + factor * (pr.p_on[k] - pr.p_off[k])
+        rates_into(q, dq, p, k1)
+        for f in range(nf):
+            tmp[f] = q[f] + 0.5 * dt * k1[f]
+        rates_into(tmp, dq, p, k2)
+        for f in range(nf):
+            tmp[f] = q[f] + 0.5 * dt * k2[f]
+        rates_into(tmp, dq, p, k3)
+        for f in range(nf):
+            tmp[f] = q[f] + dt * k3[f]
+        rates_into(tmp, dq, p, k4)
+        for f in range(nf):
+            q[f] += dt * (k1[f] + 2.0 * k2[f] + 2.0 * k3[f] + k4[f]) / 6.0
+            if not np.isfinite(q[f]):
+                return NON_FINITE, n + 1
+            if abs(q[f]) > pr.limit:
+                return RUNAWAY, n + 1
+    return OK, n_steps

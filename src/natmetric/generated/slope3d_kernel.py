@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.  Source: natmetric.scenes.slope3d.kernel_spec.
 Symbolic input sha256: 6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c
-Generator version: 2
+Generator version: 3
 
 The 3-D slope r = (xi + X(zeta, t), eta, zeta) with the five-parameter det-1
 natural metric, in the natural left tensor b = F g_nat^-1 F^T (sigma = S (b - 1)
@@ -16,6 +16,7 @@ yield_stress = sigma_Y/S.
 import math
 
 import numpy
+import numpy as np
 
 from natmetric.jit import njit
 
@@ -26,7 +27,7 @@ INITIAL = (1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0)
 SOURCE_SHA256 = '6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c'
 
 
-@njit
+@njit(cache=True)
 def rates(bxx, byy, bzz, bxy, bxz, byz, U, d_bxx, d_byy, d_bzz, d_bxy, d_bxz, d_byz, d_U, body_force, yield_stress):
     """Time derivatives of the fields at one point (compiled)."""
     det_b = bxx*(byy*bzz - byz**2) - bxy*(bxy*bzz - bxz*byz) + bxz*(bxy*byz - bxz*byy)
@@ -44,7 +45,7 @@ def rates(bxx, byy, bzz, bxy, bxz, byz, U, d_bxx, d_byy, d_bzz, d_bxy, d_bxz, d_
     return r_bxx, r_byy, r_bzz, r_bxy, r_bxz, r_byz, r_U
 
 
-@njit
+@njit(cache=True)
 def rates_into(q, dq, p, out):
     """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""
     r = rates(q[0], q[1], q[2], q[3], q[4], q[5], q[6], dq[0], dq[1], dq[2], dq[3], dq[4], dq[5], dq[6], p[0], p[1])
@@ -57,10 +58,10 @@ def rates_into(q, dq, p, out):
     out[6] = r[6]
 
 
-@njit
+@njit(cache=True)
 def interior(q, half, new, dz, dt, p):
     """Richtmyer's half step at the midpoints and full step at the interior
-    nodes, fields unrolled (natmetric.solver closes the boundary nodes)."""
+    nodes, fields unrolled (richtmyer_step closes the boundary nodes)."""
     nn = q.shape[1]
     q_bxx, h_bxx, n_bxx = q[0], half[0], new[0]
     q_byy, h_byy, n_byy = q[1], half[1], new[1]
@@ -103,7 +104,7 @@ def interior(q, half, new, dz, dt, p):
         n_U[j] = q_U[j] + dt * r[6]
 
 
-@njit
+@njit(cache=True)
 def wave_speed(q, p):
     """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""
     bzz = q[2]
@@ -114,7 +115,7 @@ BUDGET = ('work', 'dissipation', 'kinetic', 'elastic')
 BUDGET_KINDS = ('rate', 'rate', 'state', 'state')
 
 
-@njit
+@njit(cache=True)
 def budget_into(q, p, out):
     """Energy densities at a node, in the order of BUDGET."""
     bxx = q[0]
@@ -162,3 +163,175 @@ def rates_numpy(bxx, byy, bzz, bxy, bxz, byz, U, d_bxx, d_byy, d_bzz, d_bxy, d_b
     r_byz = -byz*nu
     r_U = body_force + d_bxz
     return r_bxx, r_byy, r_bzz, r_bxy, r_bxz, r_byz, r_U
+
+
+# --- the integrator (natmetric.numerics templates) ---
+
+OK = 0
+NON_FINITE = 1
+RUNAWAY = 2
+CFL_EXCEEDED = 3
+CFL_LIMIT = 1.0
+CHECK_EVERY = 8
+
+#: step: on for t < s[0] (the slope's switch-off at T*); sine: sin(s[1] t) for
+#: t < s[0], 0 after (a layer shaken at angular frequency s[1]).
+SCHEDULES = ("step", "sine")
+
+
+@njit(cache=True)
+def schedule(kind, t, s):
+    """The forcing factor f(t) of SCHEDULES[kind] with parameters s."""
+    if kind == 0:
+        return 1.0 if t < s[0] else 0.0
+    if kind == 1:
+        return math.sin(s[1] * t) if t < s[0] else 0.0
+    return math.nan
+
+
+@njit(cache=True)
+def depth_integrals(q, p, dz, out, tmp):
+    """The trapezoid depth integral of each energy density."""
+    nb = out.shape[0]
+    for b in range(nb):
+        out[b] = 0.0
+    nn = q.shape[1]
+    for j in range(nn):
+        budget_into(q[:, j], p, tmp)
+        w = 0.5 if j == 0 or j == nn - 1 else 1.0
+        for b in range(nb):
+            out[b] += w * dz * tmp[b]
+
+
+@njit(cache=True)
+def one_sided(q, j, side, dz, out):
+    """Second-order one-sided d/dzeta at the bottom (side 0) or top node j."""
+    nf = q.shape[0]
+    for f in range(nf):
+        if side == 0:
+            out[f] = (-3.0 * q[f, 0] + 4.0 * q[f, 1] - q[f, 2]) / (2.0 * dz)
+        else:
+            out[f] = (3.0 * q[f, j] - 4.0 * q[f, j - 1] + q[f, j - 2]) / (2.0 * dz)
+
+
+@njit(cache=True)
+def richtmyer_step(q, work, pr, p):
+    """One step in place: interior stages, boundary half cells, Dirichlet values."""
+    half, new, buf = work
+    nf, nn = q.shape
+    dz, dt = pr.dz, pr.dt
+    mid, dq, r, qt = buf[0], buf[1], buf[2], buf[3]
+    interior(q, half, new, dz, dt, p)
+    for side in range(2):  # boundary nodes on half cells
+        j = 0 if side == 0 else nn - 1
+        for f in range(nf):
+            mid[f] = q[f, j]
+        one_sided(q, j, side, dz, dq)
+        rates_into(mid, dq, p, r)
+        for f in range(nf):
+            qt[f] = q[f, j] + 0.5 * dt * r[f]
+        if side == 0:
+            qt[pr.lo_field] = pr.lo_value
+        else:
+            qt[pr.hi_field] = pr.hi_value
+        hj = 0 if side == 0 else nn - 2
+        sign = 1.0 if side == 0 else -1.0
+        for f in range(nf):
+            mid[f] = 0.5 * (qt[f] + half[f, hj])
+            dq[f] = sign * (half[f, hj] - qt[f]) / (0.5 * dz)
+        rates_into(mid, dq, p, r)
+        for f in range(nf):
+            new[f, j] = q[f, j] + dt * r[f]
+    new[pr.lo_field, 0] = pr.lo_value
+    new[pr.hi_field, nn - 1] = pr.hi_value
+    for f in range(nf):
+        for j in range(nn):
+            q[f, j] = new[f, j]
+
+
+@njit(cache=True)
+def column_check(q, limit):
+    """OK, or the status of the first non-finite or runaway value in q[field, node]."""
+    nf, nn = q.shape
+    for f in range(nf):
+        for j in range(nn):
+            v = q[f, j]
+            if not np.isfinite(v):
+                return NON_FINITE
+            if abs(v) > limit:
+                return RUNAWAY
+    return OK
+
+
+@njit(cache=True)
+def column_record(q, n, rec):
+    """Snapshots and samples due at step n (counted from the start of the run)."""
+    nn = q.shape[1]
+    for k in range(rec.snap_steps.shape[0]):
+        if rec.snap_steps[k] == n:
+            rec.snaps[k, :, :] = q
+    if n % rec.sample_every == 0:
+        i = n // rec.sample_every
+        history, watch = rec.history, rec.watch
+        m = q[watch, 0]
+        for j in range(1, nn):
+            m = max(m, q[watch, j])
+        history[0, i] = m
+        history[1, i] = q[watch, 0]
+        for f in range(history.shape[0] - 2):
+            history[2 + f, i] = q[f, nn - 1]
+
+
+@njit(cache=True)
+def integrate_column(q, pr, n0, n_steps, rec):
+    """Steps n0 .. n0 + n_steps of q[field, node] in place -> (status, steps done).
+
+    The forcing at step n is taken at time (n0 + n + 1/2) dt; samples and
+    snapshots count steps from n0 = 0 (see ColumnProblem and ColumnRecord)."""
+    nf, nn = q.shape
+    budget, kinds = rec.budget, rec.kinds
+    nb = budget.shape[0]
+    before = np.zeros(nb)
+    after = np.zeros(nb)
+    tmp = np.zeros(nb)
+    work = (np.zeros((nf, nn - 1)), np.zeros((nf, nn)), np.zeros((4, nf)))
+    p_on, p_off, dz, dt = pr.p_on, pr.p_off, pr.dz, pr.dt
+    p = np.zeros(p_on.shape[0])
+    p_prev = np.full(p_on.shape[0], np.nan)
+    q[pr.lo_field, 0] = pr.lo_value
+    q[pr.hi_field, nn - 1] = pr.hi_value
+    for n in range(n_steps + 1):
+        if n % CHECK_EVERY == 0 or n == n_steps:
+            status = column_check(q, pr.limit)
+            if status != OK:
+                return status, n
+        column_record(q, n0 + n, rec)
+        if n == n_steps:
+            break
+        if n % CHECK_EVERY == 0:
+            courant = 0.0
+            for j in range(nn):
+                courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
+            if courant > CFL_LIMIT:
+                return CFL_EXCEEDED, n
+        factor = schedule(pr.schedule, (n0 + n + 0.5) * dt, pr.sched)
+        changed = False
+        for k in range(p.shape[0]):
+            p[k] = p_off[k] + factor * (p_on[k] - p_off[k])
+            changed = changed or p[k] != p_prev[k]
+            p_prev[k] = p[k]
+        if nb:
+            if changed:  # densities depend on p: recompute when it changes
+                depth_integrals(q, p, dz, before, tmp)
+            else:  # otherwise the previous step's "after" is this step's "before"
+                for b in range(nb):
+                    before[b] = after[b]
+        richtmyer_step(q, work, pr, p)
+        if nb:
+            depth_integrals(q, p, dz, after, tmp)
+            for b in range(nb):
+                if kinds[b] == 1:
+                    budget[b] += 0.5 * dt * (before[b] + after[b])
+                else:
+                    budget[b] = after[b]
+    return OK, n_steps

@@ -204,6 +204,14 @@ def kernel_spec() -> KernelSpec:
         ("kinetic", energy["kinetic"], "state"),
         ("elastic", elastic, "state"),
     )
+    steady = steady_solution()
+    _, H, q, Y_case = steady.symbols
+    closed = (
+        ("zeta_yield", (str(H), str(q), str(Y_case)), steady.zeta_yield,
+         "Height of the yield surface in steady flow, from (z2)-(z3) (units of H)."),
+        ("alpha_max_steady", (str(q),), steady.alpha_max,
+         "Max alpha of the steady flowing solution, at the wall: (z4)."),
+    )  # fmt: skip
     return KernelSpec(
         "slope",
         ("alpha", "sigma", "U"),
@@ -212,6 +220,7 @@ def kernel_spec() -> KernelSpec:
         tuple(rates),
         doc,
         budget=budget,
+        closed_forms=closed,
     )
 
 

@@ -1,0 +1,32 @@
+"""The functions every generated kernel module defines, as the templates call them.
+
+The integrator templates (:mod:`.richtmyer`, :mod:`.rk4`) import these names
+from here so that they are plain, importable Python; in a generated module
+the kernel defines them above the copied template.  Calling a stub is an error.
+"""
+
+from __future__ import annotations
+
+
+def _generated_only(name: str):
+    raise NotImplementedError(f"{name} is defined by a generated kernel module")
+
+
+def rates_into(q, dq, p, out):
+    """d_t q at one node from the fields q, their d/dzeta dq and the parameters p."""
+    _generated_only("rates_into")
+
+
+def interior(q, half, new, dz, dt, p):
+    """Richtmyer's midpoint and interior stages over a column, fields unrolled."""
+    _generated_only("interior")
+
+
+def wave_speed(q, p):
+    """The largest characteristic speed at a node (the Courant check)."""
+    _generated_only("wave_speed")
+
+
+def budget_into(q, p, out):
+    """The energy densities at a node, in the order of the module's BUDGET."""
+    _generated_only("budget_into")

@@ -1,0 +1,53 @@
+"""The problem data a generated integrator takes, grouped, and its status codes.
+
+Grouping follows pyclaw's ``state.problem_data``: an integrator takes the
+state, one :class:`ColumnProblem` (or :class:`OdeProblem`) with everything
+fixed for the run, the window of steps, and one recorder of what is sampled.
+The namedtuples are numba-compatible and live in an importable module so that
+the on-disk cache of a generated integrator can name their types.
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+
+OK, NON_FINITE, RUNAWAY, CFL_EXCEEDED = 0, 1, 2, 3
+STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: "cfl-exceeded"}
+
+#: Richtmyer's scheme is stable for Courant numbers up to 1.
+CFL_LIMIT = 1.0
+#: Steps between the checks for non-finite values, runaway and the Courant number
+#: (each costs as much as a third of a step; an instability or a NaN that starts
+#: between two checks is caught at the next, a few steps later, before any output).
+CHECK_EVERY = 8
+
+ColumnProblem = namedtuple(
+    "ColumnProblem",
+    "dz dt p_on p_off schedule sched lo_field lo_value hi_field hi_value limit",
+)
+ColumnProblem.__doc__ = """What a column run holds fixed.
+
+dz, dt: node spacing and time step; p_on, p_off: kernel parameters with the
+forcing fully on and off, each step using p_off + f(t) (p_on - p_off);
+schedule: the index of f in the generated module's SCHEDULES, sched its
+parameters; lo_field/lo_value and hi_field/hi_value: the field held fixed at
+zeta = 0 and at the top (Dirichlet); limit: a field beyond it is a runaway.
+"""
+
+ColumnRecord = namedtuple(
+    "ColumnRecord", "sample_every watch history snap_steps snaps kinds budget"
+)
+ColumnRecord.__doc__ = """What a column run records.
+
+Every ``sample_every`` steps: the max over nodes of field ``watch`` in
+history[0], its value at node 0 in history[1] and (if history has more rows)
+field f at the top in history[2 + f]; q into snaps[k] at step snap_steps[k];
+the energy budget: depth integrals of each density, integrated in time where
+kinds is 1 ("rate") and taken at the last step where it is 0 ("state"); an
+empty budget skips the energy densities.
+"""
+
+OdeProblem = namedtuple("OdeProblem", "dt p_on p_off schedule sched sample_every limit")
+OdeProblem.__doc__ = """What a homogeneous (0-D) run holds fixed: the step, the parameters
+on and off with the forcing schedule (as in :class:`ColumnProblem`), the
+sampling interval in steps and the runaway limit."""
