@@ -3,8 +3,16 @@
 import pytest
 import sympy as sp
 
-from natmetric import DeterminantError, LabelCountError, MetricShapeError, NotSymmetricError
+from natmetric import (
+    DeterminantError,
+    LabelCountError,
+    MetricShapeError,
+    NotPositiveDefiniteError,
+    NotSymmetricError,
+    StringInputError,
+)
 from natmetric.algebra import compare, det_plain
+from natmetric.geometry import LagrangianMap
 from natmetric.natural_metric import NaturalMetric, ldlt, paper_g1
 
 
@@ -50,3 +58,48 @@ def test_determinant_not_one_is_rejected():
 def test_dimension_four_is_rejected():
     with pytest.raises(LabelCountError, match="n_d must be 1, 2 or 3"):
         NaturalMetric.from_matrix(sp.eye(4))
+
+
+def test_a_string_metric_is_refused_before_anything_runs(tmp_path):
+    canary = tmp_path / "ran"
+    code = f"__import__('pathlib').Path({str(canary)!r}).write_text('x')"
+    with pytest.raises(StringInputError, match="never evaluated"):
+        NaturalMetric.from_matrix([[code, 0], [0, 1]])
+    with pytest.raises(StringInputError):
+        LagrangianMap([code, sp.Symbol("zeta")], sp.symbols("xi zeta"))
+    assert not canary.exists()
+
+
+def test_an_indefinite_metric_is_refused():
+    with pytest.raises(NotPositiveDefiniteError, match="leading 1x1 minor"):
+        NaturalMetric.from_matrix(sp.Matrix([[-1, 0], [0, -1]]))
+    with pytest.raises(NotPositiveDefiniteError, match="leading 2x2 minor"):
+        NaturalMetric.from_matrix(sp.Matrix([[1, 2], [2, 3]]))  # det -1: a saddle
+    s = sp.Symbol("s", real=True)
+    with pytest.raises(NotPositiveDefiniteError, match="at s="):
+        NaturalMetric.from_matrix(sp.Matrix([[s, 0], [0, 1 / s]]), (s,))  # det 1, s < 0 fails
+
+
+def _scaled_labels():
+    """r = (xi + X(zeta, t), 2 zeta): labels with det g = 4."""
+    xi, zeta = sp.symbols("xi zeta", real=True)
+    t = sp.Symbol("t", real=True)
+    X = sp.Function("X")(zeta, t)
+    return LagrangianMap([xi + X, 2 * zeta], (xi, zeta), t)
+
+
+def test_a_det1_family_on_labels_with_det_g_4_is_refused_by_name():
+    geom = _scaled_labels()
+    a, b = sp.symbols("alpha beta", real=True)
+    g1 = paper_g1(a, b).matrix
+    with pytest.raises(DeterminantError, match=r"det\(g_nat g\^-1\) = 1.*det g = 4.*prestressed"):
+        NaturalMetric.from_matrix(g1, (a, b), "(g1)", geometry=geom)
+
+
+def test_the_scaled_family_is_accepted_on_those_labels_and_reaches_g_at_rest():
+    geom = _scaled_labels()
+    a, b = sp.symbols("alpha beta", real=True)
+    D0 = sp.diag(1, 2)
+    nat = NaturalMetric.from_matrix(D0 * paper_g1(a, b).matrix * D0, (a, b), geometry=geom)
+    rest = nat.matrix.subs({a: 0, b: 0})
+    assert compare(rest, sp.diag(1, 4)).equal  # g of the labels with X = 0

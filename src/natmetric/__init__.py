@@ -18,8 +18,10 @@ from natmetric.errors import (
     LabelCountError,
     MetricShapeError,
     NatmetricInputError,
+    NotPositiveDefiniteError,
     NotSymmetricError,
     SingularMapError,
+    StringInputError,
 )
 
 __version__ = "0.1.0"
@@ -29,7 +31,9 @@ __all__ = [
     "LabelCountError",
     "MetricShapeError",
     "NatmetricInputError",
+    "NotPositiveDefiniteError",
     "NotSymmetricError",
     "SingularMapError",
+    "StringInputError",
     "__version__",
 ]

@@ -25,3 +25,11 @@ class DeterminantError(NatmetricInputError):
 
 class LabelCountError(NatmetricInputError):
     """The number of labels does not match n_d (or the map's components)."""
+
+
+class StringInputError(NatmetricInputError):
+    """A string was given where a sympy expression is expected (strings are never run)."""
+
+
+class NotPositiveDefiniteError(NatmetricInputError):
+    """A metric is not positive definite."""

@@ -23,6 +23,7 @@ import sympy as sp
 
 from natmetric.algebra import adjugate_plain, det_plain, jet_symbols, random_point
 from natmetric.errors import LabelCountError, SingularMapError
+from natmetric.safe_input import reject_strings
 
 #: Label names by n_d, as in the paper: (xi, eta, zeta); in 2-D eta is omitted.
 LABEL_NAMES = {1: ("xi",), 2: ("xi", "zeta"), 3: ("xi", "eta", "zeta")}
@@ -73,6 +74,8 @@ class LagrangianMap:
         labels: Sequence[sp.Symbol],
         t: sp.Symbol | None = T,
     ) -> None:
+        reject_strings(r if not isinstance(r, sp.MatrixBase) else [], "the map r(xi, t)")
+        reject_strings(list(labels), "the labels")
         self.labels = tuple(labels)
         self.n_d = len(self.labels)
         if self.n_d not in (1, 2, 3):

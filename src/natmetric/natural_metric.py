@@ -11,7 +11,10 @@ symmetric matrix and checks it.
 Which form of (r2) is assumed: det g_nat = 1 holds only for volume-preserving
 labels (det g = 1, (k6b)); the label-independent statement is
 det(g_nat g^-1) = 1.  Every metric built here has det g_nat = 1 and so is meant
-for labels with det g = 1, as in the paper.
+for labels with det g = 1, as in the paper.  :meth:`NaturalMetric.from_matrix`
+checks the label-independent form when it is given the labels' map, so a det-1
+family on labels with det g != 1 (whose rest state g_nat = g it cannot reach:
+a permanently prestressed paste) is refused by name.
 """
 
 from __future__ import annotations
@@ -23,8 +26,14 @@ from dataclasses import dataclass
 import sympy as sp
 
 from natmetric.algebra import adjugate_plain, det_plain, exact_zero, jet_symbols, random_point
-from natmetric.errors import DeterminantError, MetricShapeError, NotSymmetricError
-from natmetric.geometry import check_dimension
+from natmetric.errors import (
+    DeterminantError,
+    MetricShapeError,
+    NotPositiveDefiniteError,
+    NotSymmetricError,
+)
+from natmetric.geometry import LagrangianMap, check_dimension
+from natmetric.safe_input import reject_strings
 
 
 @dataclass(frozen=True)
@@ -49,19 +58,33 @@ class NaturalMetric:
 
     @classmethod
     def from_matrix(
-        cls, matrix: sp.MatrixBase, params: Sequence[sp.Symbol] = (), name: str = "user metric"
+        cls,
+        matrix: sp.MatrixBase,
+        params: Sequence[sp.Symbol] = (),
+        name: str = "user metric",
+        geometry: LagrangianMap | None = None,
     ) -> NaturalMetric:
-        """Validate a user-given natural metric: square, symmetric, det 1 where decidable.
+        """Validate a user-given natural metric and build it with its inverse.
 
-        The determinant is decided exactly when cheap rewrites close it, and
-        otherwise at seeded random parameter values (a value away from 1 there
-        is a definite failure).
+        Checks, each failure an error naming what is wrong: no strings (they are
+        never evaluated: pass sympy expressions); square, n_d = 1..3; symmetric;
+        positive definite; and the constraint (r2) in its label-independent form
+        det(g_nat g^-1) = 1 when ``geometry`` (the labels' map) is given, else
+        det g_nat = 1 (volume-preserving labels, det g = 1).  Identities are
+        decided exactly when cheap rewrites close them, otherwise at seeded
+        random parameter values (a value away from 1 there is a definite failure).
         """
+        reject_strings(matrix if not isinstance(matrix, sp.MatrixBase) else [], "natural metric")
+        reject_strings(list(params), "natural-metric parameters")
         m = sp.Matrix(matrix)
         rows, cols = m.shape
         if rows != cols:
             raise MetricShapeError(f"a metric must be square, got a {rows}x{cols} matrix")
         check_dimension(rows)
+        if geometry is not None and geometry.n_d != rows:
+            raise MetricShapeError(
+                f"the natural metric is {rows}x{rows} but the map has {geometry.n_d} labels"
+            )
         bad = [
             (i, j)
             for i in range(rows)
@@ -74,18 +97,53 @@ class NaturalMetric:
                 f"a metric must be symmetric: entry [{i},{j}] = {m[i, j]} differs from "
                 f"[{j},{i}] = {m[j, i]}"
             )
+        require_positive_definite(m, name)
         det = det_plain(m)
-        _require_unit_det(det)
+        if geometry is None:
+            _require_unit_det(det)
+        else:
+            _require_unit_det(det / geometry.metric_det, geometry)
         inverse = adjugate_plain(m) if exact_zero(det - 1) else adjugate_plain(m) / det
         return cls(m, inverse, tuple(params), name)
 
 
-def _require_unit_det(det: sp.Expr) -> None:
-    """Raise :class:`DeterminantError` unless det == 1 (exactly, or at random points)."""
+def require_positive_definite(m: sp.MatrixBase, what: str = "metric") -> None:
+    """Raise :class:`NotPositiveDefiniteError` unless every leading principal minor of
+    ``m`` is positive: exactly for a numeric matrix, else at seeded random values of
+    its symbols (eight points in [-2, 2]) and of its undefined functions and their derivatives."""
+    n = m.shape[0]
+    minors = [det_plain(m[:k, :k]) for k in range(1, n + 1)]
+    jets = jet_symbols(minors)
+    minors = [sp.sympify(d).xreplace(jets) for d in minors]
+    syms = sorted(set().union(*(d.free_symbols for d in minors)), key=sp.default_sort_key)
+    rng = random.Random(17)
+    for _ in range(8 if syms else 1):
+        pt = random_point(syms, rng, -2.0, 2.0)
+        for k, d in enumerate(minors, start=1):
+            val = complex(d.evalf(30, subs=pt))
+            if not val.real > 0:
+                where = ", ".join(f"{s}={float(v):.3g}" for s, v in pt.items())
+                raise NotPositiveDefiniteError(
+                    f"{what} must be positive definite: its leading {k}x{k} minor is "
+                    f"{val.real:.6g}" + (f" at {where}" if where else "")
+                )
+
+
+def _require_unit_det(det: sp.Expr, geometry: LagrangianMap | None = None) -> None:
+    """Raise :class:`DeterminantError` unless det == 1 (exactly, or at random points);
+    ``det`` is det(g_nat g^-1) when ``geometry`` is given, else det g_nat."""
+    form = "det(g_nat g^-1) = 1 (r2)" if geometry is not None else "det g_nat = 1 (r2)"
+    labels = ""
+    if geometry is not None and not exact_zero(geometry.metric_det - 1):
+        labels = (
+            f"; these labels have det g = {sp.sstr(geometry.metric_det)}, so a det-1 family "
+            "cannot reach the rest state g_nat = g (it would stay prestressed): "
+            "scale it by the labels' metric"
+        )
     if exact_zero(det - 1):
         return
     if det.is_number:
-        raise DeterminantError(f"a natural metric must have det g_nat = 1 (r2); det = {det}")
+        raise DeterminantError(f"a natural metric must have {form}; det = {det}{labels}")
     jets = jet_symbols([det])
     d = det.xreplace(jets)
     syms = sorted(d.free_symbols, key=sp.default_sort_key)
@@ -96,8 +154,8 @@ def _require_unit_det(det: sp.Expr) -> None:
         if abs(val - 1) > 1e-20:
             where = ", ".join(f"{s}={float(v):.3g}" for s, v in pt.items())
             raise DeterminantError(
-                f"a natural metric must have det g_nat = 1 (r2); det = {sp.sstr(det)} "
-                f"equals {val.real:.6g} at {where}"
+                f"a natural metric must have {form}; det = {sp.sstr(det)} "
+                f"equals {val.real:.6g} at {where}{labels}"
             )
 
 
