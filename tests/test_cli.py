@@ -1,5 +1,6 @@
 """The natmetric command line: verify runs every derivation and lists every label."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -88,3 +89,25 @@ def test_console_script_is_installed():
         ["natmetric", "verify", "--list"], capture_output=True, text=True, timeout=120
     )
     assert proc.returncode == 0 and "appendix_b" in proc.stdout
+
+
+def test_run_prints_one_json_object_for_a_user_scene(capsys):
+    spec = f"{Path(__file__).parent.parent / 'examples' / 'planar_extension.py'}:scene"
+    args = ["run", spec, "--set", "rate=0.01", "--set", "yield=0.3", "--t-end", "300", "--json"]
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "ok" and out["regime"] == "steady"
+    assert 0.6 < out["n1"] < 0.7
+    assert main(["run", spec, "--set", "rate=-1", "--t-end", "1"]) == 2
+    assert "rate (1/tau0) must be >= 0" in capsys.readouterr().err
+    assert main(["run", spec, "--set", "rate=abc", "--t-end", "1"]) == 2
+    assert "not a number" in capsys.readouterr().err
+
+
+def test_derive_prints_a_user_scene_and_its_checks(capsys):
+    spec = f"{Path(__file__).parent.parent / 'examples' / 'slope_expA.py'}:scene"
+    assert main(["derive", spec, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["fields"] == ["alpha", "sigma", "U"]
+    assert out["boundary"] == [[0, "U", 0.0], [1, "sigma", 0.0]]
+    assert any("chain rule" in what for what, _ in out["checks"])

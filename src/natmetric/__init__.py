@@ -1,17 +1,22 @@
 """natmetric: Lagrangian continuum mechanics on a relaxing natural metric.
 
-The data flow is one-directional (see shared/DESIGN.md):
+The model is Ooshida's elastoplastic paste (arXiv:0804.0966): stress from the
+difference between the Euclidean metric g and a natural metric g_nat that
+relaxes toward an isotropic tensor above a yield threshold.  A user declares
+a scene and natmetric derives its law, generates its kernel and integrates it:
 
-    scene ansatz -> geometry -> constitutive law -> reduced system
-                 -> generated kernel -> solver -> observables
+    import natmetric as nm
+    scene = nm.Scene(...)            # labels, map r(xi, t), state, law, params, ...
+    law = nm.derive(scene)           # the derived rates, each step checked
+    result = nm.run(scene, {...})    # status, regime, observables
 
-This package currently holds the symbolic layer: :mod:`natmetric.geometry`
-(Appendix A of the paper), :mod:`natmetric.natural_metric` ((g1) and its
-L D L^T generalisation), :mod:`natmetric.constitutive` ((e5), (d6), (e6),
-(r1)/(d7), (r3), (*3)), :mod:`natmetric.reduction` (parameter rates from (d7))
-and :mod:`natmetric.momentum` ((d1), (BC.TensorP)).  The paper's claims are
-checked by the scripts in ``derivations/`` (``natmetric verify``).
+The names below load on first use, so ``import natmetric`` stays light (the
+slope's command line loads no sympy).
 """
+
+from __future__ import annotations
+
+from importlib import import_module
 
 from natmetric.errors import (
     DeterminantError,
@@ -26,6 +31,24 @@ from natmetric.errors import (
 
 __version__ = "0.1.0"
 
+#: public name -> (module, attribute)
+_LAZY = {
+    "Scene": ("natmetric.scenes.base", "Scene"),
+    "Param": ("natmetric.scenes.base", "Param"),
+    "LeftTensor": ("natmetric.scenes.base", "LeftTensor"),
+    "NaturalMetricFamily": ("natmetric.scenes.base", "NaturalMetricFamily"),
+    "Bingham": ("natmetric.scenes.base", "Bingham"),
+    "Law": ("natmetric.scenes.base", "Law"),
+    "Schedule": ("natmetric.scenes.base", "Schedule"),
+    "FieldValue": ("natmetric.scenes.base", "FieldValue"),
+    "FreeSurface": ("natmetric.scenes.base", "FreeSurface"),
+    "left_tensor": ("natmetric.scenes.base", "left_tensor"),
+    "time": ("natmetric.scenes.base", "time"),
+    "derive": ("natmetric.scene_law", "derive"),
+    "run": ("natmetric.scene_run", "run"),
+    "get_scene": ("natmetric.scenes.registry", "get_scene"),
+}
+
 __all__ = [
     "DeterminantError",
     "LabelCountError",
@@ -36,4 +59,14 @@ __all__ = [
     "SingularMapError",
     "StringInputError",
     "__version__",
+    *_LAZY,
 ]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        module, attr = _LAZY[name]
+        value = getattr(import_module(module), attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'natmetric' has no attribute {name!r}")

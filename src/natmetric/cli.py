@@ -90,9 +90,94 @@ def cmd_verify(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _scene(spec: str):
+    from natmetric.scenes.registry import get_scene
+
+    return get_scene(spec)
+
+
+def _settings(pairs: Sequence[str]) -> dict[str, float]:
+    """``--set NAME=VALUE`` pairs as numbers (read with float(), never evaluated)."""
+    out: dict[str, float] = {}
+    for pair in pairs:
+        name, eq, value = pair.partition("=")
+        if not eq or not name.strip():
+            raise NatmetricInputError(f"--set expects NAME=VALUE, got {pair!r}")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise NatmetricInputError(f"--set {name.strip()}: {value!r} is not a number") from None
+    return out
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.scene_run import run
+
+    scene = _scene(args.scene)
+    result = run(scene, _settings(args.set or []), args.t_end, args.cells, args.cfl, args.scene)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 0
+    for key, value in summary.items():
+        print(f"{key:>24}: {value}")
+    return 0
+
+
+def _derive_scene(args: argparse.Namespace) -> int:
+    import json
+
+    import sympy as sp
+
+    from natmetric.scene_law import derive
+
+    law = derive(_scene(args.scene))
+    show = sp.latex if args.latex else sp.sstr
+    if args.json:
+        print(json.dumps({
+            "scene": law.scene.name,
+            "fields": list(law.fields),
+            "coordinates": [str(s) for s in (*law.scene.depends_on, sp.Symbol("t"))],
+            "rates": {f: sp.sstr(r) for f, r in zip(law.fields, law.rates, strict=True)},
+            "K": sp.sstr(law.K_form),
+            "eps": sp.sstr(law.eps),
+            "nu": sp.sstr(law.nu),
+            "boundary": [list(b) for b in law.boundary],
+            "observables": {k: sp.sstr(v) for k, v in law.observables.items()},
+            "checks": [list(c) for c in law.checks],
+        }, indent=2))  # fmt: skip
+        return 0
+    for f, r in zip(law.fields, law.rates, strict=True):
+        print(f"d_t {f} = {show(r)}")
+    print(f"K (r3) = {show(law.K_form)}")
+    print(f"Eps (e5) = {show(law.eps)}")
+    print(f"nu (*3) = {show(law.nu)}")
+    for side, field, value in law.boundary:
+        print(f"boundary at the {('bottom', 'top')[side]}: {field} = {value}")
+    print("checked:")
+    for what, how in law.checks:
+        print(f"  {what}: {how}")
+    return 0
+
+
 def cmd_codegen(args: argparse.Namespace) -> int:
     from natmetric import codegen
 
+    if args.scene:
+        from natmetric.scene_build import build, write
+
+        scene = _scene(args.scene)
+        if args.check:
+            raise NatmetricInputError("--check applies to the built-in kernels, not to SCENE")
+        if args.out:
+            print(f"wrote {write(scene, Path(args.out), args.scene)}")
+        else:
+            print(f"built {build(scene, args.scene).__file__}")
+        return 0
+    if args.out:
+        raise NatmetricInputError("--out needs a SCENE (the built-in kernels live in the package)")
     if args.check:
         bad = codegen.stale()
         if bad:
@@ -143,7 +228,7 @@ def cmd_derive(args: argparse.Namespace) -> int:
     from natmetric.verification import compact
 
     if args.scene != "slope":
-        raise NatmetricInputError(f"derive: unknown scene {args.scene!r}; valid: slope")
+        return _derive_scene(args)
     if args.json:
         print(json.dumps(derive_slope_json(), indent=2))
         return 0
@@ -485,13 +570,24 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="exit 1 if the committed generated code is stale; write nothing",
     )
+    c.add_argument("scene", nargs="?", help="a scene: NAME, module:NAME or file.py:NAME")
+    c.add_argument("--out", metavar="DIR", help="write the scene's module to DIR")
     c.set_defaults(func=cmd_codegen)
 
     d = sub.add_parser("derive", help="print a scene's reduced system as derived")
-    d.add_argument("scene", help="scene name (slope)")
+    d.add_argument("scene", help="slope, or a scene: NAME, module:NAME or file.py:NAME")
     d.add_argument("--json", action="store_true", help="one JSON object, sympy-parsable strings")
     d.add_argument("--latex", action="store_true", help="LaTeX instead of plain text")
     d.set_defaults(func=cmd_derive)
+
+    ru = sub.add_parser("run", help="integrate any scene (registered, module:NAME, file.py:NAME)")
+    ru.add_argument("scene", help="a scene: NAME, module:NAME or path/to/file.py:NAME")
+    ru.add_argument("--set", action="append", metavar="NAME=VALUE", help="a parameter value")
+    ru.add_argument("--t-end", type=float, default=None, help="end time / tau0")
+    ru.add_argument("--cells", type=int, default=None, help="cells across a column")
+    ru.add_argument("--cfl", type=float, default=0.95, help="Courant number of a column")
+    ru.add_argument("--json", action="store_true", help="print one JSON object")
+    ru.set_defaults(func=cmd_run)
 
     sl = sub.add_parser("slope", help="integrate one slope-flow case (section IV)")
     _case_arguments(sl)

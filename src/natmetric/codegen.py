@@ -159,14 +159,23 @@ def _interior(spec: KernelSpec) -> list[str]:
     ]
 
 
-def render(spec: KernelSpec) -> str:
-    """The full text of the generated module for ``spec``."""
+BUILT_IN_HEADER = (
+    "Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this\n"
+    "file is stale."
+)
+
+
+def render(
+    spec: KernelSpec, regenerate: str = BUILT_IN_HEADER, constants: dict | None = None
+) -> str:
+    """The full text of the generated module for ``spec``; ``regenerate`` says how to
+    make it again (the header), ``constants`` are written out as module constants."""
     args = ", ".join(spec.arguments())
     head = [
         f'"""Generated kernel for the {spec.name} scene -- do not edit by hand.',
         "",
-        "Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this",
-        f"file is stale.  Source: {spec.source or f'natmetric.scenes.{spec.name}.kernel_spec'}.",
+        *regenerate.splitlines(),
+        f"Source: {spec.source or f'natmetric.scenes.{spec.name}.kernel_spec'}.",
         f"Symbolic input sha256: {spec.digest()}",
         f"Generator version: {GENERATOR_VERSION}",
         "",
@@ -186,6 +195,7 @@ def render(spec: KernelSpec) -> str:
         f"PARAMS = {spec.params!r}",
         f"INITIAL = {spec.rest_state()!r}",
         f"SOURCE_SHA256 = {spec.digest()!r}",
+        *[f"{k} = {v!r}" for k, v in (constants or {}).items()],
         "",
         "",
         "@njit(cache=True)",
@@ -255,6 +265,18 @@ def render(spec: KernelSpec) -> str:
         '    """The same on numpy arrays: the plain reference for the compiled kernel."""',
     ]
     lines += _body(spec, npy)
+    if spec.observables:
+        lines += [
+            "",
+            "",
+            f"def observables_numpy({fargs}):",
+            '    """The scene\'s observables on numpy arrays of the fields, as a dict."""',
+        ]
+        lines += [
+            f"    _o{k} = {npy.doprint(expr)}" for k, (_, expr) in enumerate(spec.observables)
+        ]
+        lines += ["    return {" + ", ".join(f"{n!r}: _o{k} + 0 * {spec.fields[0]}"
+                  for k, (n, _) in enumerate(spec.observables)) + "}"]  # fmt: skip
     for name, fargs_cf, expr, doc in spec.closed_forms:
         lines += ["", "", f"def {name}({', '.join(fargs_cf)}):", f'    """{doc}"""']
         lines += [f"    return {py.doprint(expr)}"]

@@ -40,6 +40,9 @@ class KernelSpec:
     #: closed forms the scene reports beside its runs, printed as plain-math functions
     #: so that a run loads no sympy: (name, argument names, expression, docstring)
     closed_forms: tuple[tuple[str, tuple[str, ...], sp.Expr, str], ...] = ()
+    #: observables (name, expression in the fields and parameters), printed as
+    #: ``observables_numpy(fields..., params...)``
+    observables: tuple[tuple[str, sp.Expr], ...] = ()
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -62,6 +65,9 @@ class KernelSpec:
             h.update(sp.srepr(expr).encode())
         if self.initial:
             h.update(repr(self.initial).encode())
+        for name, expr in self.observables:
+            h.update(name.encode())
+            h.update(sp.srepr(expr).encode())
         for name, args, expr, _ in self.closed_forms:
             h.update(f"{name}{args}".encode())
             h.update(sp.srepr(expr).encode())

@@ -63,6 +63,7 @@ class NaturalMetric:
         params: Sequence[sp.Symbol] = (),
         name: str = "user metric",
         geometry: LagrangianMap | None = None,
+        unit_det: bool = True,
     ) -> NaturalMetric:
         """Validate a user-given natural metric and build it with its inverse.
 
@@ -73,6 +74,8 @@ class NaturalMetric:
         det g_nat = 1 (volume-preserving labels, det g = 1).  Identities are
         decided exactly when cheap rewrites close them, otherwise at seeded
         random parameter values (a value away from 1 there is a definite failure).
+        ``unit_det=False`` is for a full family (n_d (n_d + 1)/2 parameters), whose
+        determinant the relaxation keeps with K from (r3) instead.
         """
         reject_strings(matrix if not isinstance(matrix, sp.MatrixBase) else [], "natural metric")
         reject_strings(list(params), "natural-metric parameters")
@@ -99,7 +102,9 @@ class NaturalMetric:
             )
         require_positive_definite(m, name)
         det = det_plain(m)
-        if geometry is None:
+        if not unit_det:
+            pass
+        elif geometry is None:
             _require_unit_det(det)
         else:
             _require_unit_det(det / geometry.metric_det, geometry)

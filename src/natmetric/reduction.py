@@ -5,6 +5,9 @@ per independent component of g_nat^ij -- n_d (n_d + 1)/2 of them -- for the
 m = n_d (n_d + 1)/2 - 1 rates dp_k/dt.  The system is overdetermined by one:
 :func:`reduce_relaxation` solves m of the equations and returns the residual of
 the remaining one, which is linear in K and vanishes exactly when K is (r3).
+A full family of n_d (n_d + 1)/2 parameters (det g_nat free) uses every
+equation and leaves K to the caller; with K from (r3) it keeps det(g_nat g^-1)
+fixed.
 
 :func:`ldlt_rates` is the closed form for the L D L^T family of
 :func:`natmetric.natural_metric.ldlt`, valid for any n_d.  With
@@ -37,7 +40,9 @@ class ReducedRelaxation:
 
     rates: dict[sp.Symbol, sp.Expr]
     residual: sp.Expr
-    dropped: tuple[int, int]
+    #: the component equation left out; None for a full family (all are used, K stays
+    #: free in the rates and the caller sets it, e.g. to (r3))
+    dropped: tuple[int, int] | None
     K_consistent: sp.Expr
 
 
@@ -67,10 +72,24 @@ def reduce_relaxation(
         )
     params = nat.params
     comps = _components(n)
+    if len(params) not in (len(comps), len(comps) - 1):
+        raise LabelCountError(
+            f"a natural-metric family in {n}-D has {len(comps) - 1} parameters (det-1) or "
+            f"{len(comps)} (full), got {len(params)}"
+        )
     rows = [[nat.inverse[i, j].diff(p) for p in params] for (i, j) in comps]
     # (d7) is linear in K: right-hand side = t0 + K t1.
     t0 = relaxation_rate(nat.inverse, g_inv, nu, 0)
     t1 = nu * sp.Matrix(g_inv)
+    if len(params) == len(comps):  # a full family: every component, no residual
+        A = sp.Matrix(rows)
+        if not _numerically_invertible(A):
+            raise ArithmeticError("the family's parameters do not span the symmetric matrices")
+        adj, det = adjugate_plain(A), det_plain(A)
+        sol0 = adj * sp.Matrix([t0[c] for c in comps]) / det
+        sol1 = adj * sp.Matrix([t1[c] for c in comps]) / det
+        rates = {p: sol0[m] + K * sol1[m] for m, p in enumerate(params)}
+        return ReducedRelaxation(rates, sp.S.Zero, None, K)
     order = [drop] if drop is not None else comps
     for d in order:
         keep = [k for k, c in enumerate(comps) if c != d]

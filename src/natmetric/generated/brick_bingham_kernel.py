@@ -1,7 +1,8 @@
 """Generated kernel for the brick_bingham scene -- do not edit by hand.
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
-file is stale.  Source: natmetric.scenes.brick.bingham_spec.
+file is stale.
+Source: natmetric.scenes.brick.bingham_spec.
 Symbolic input sha256: ebdeac5306b16350cd467c9993fd7ed78ab79295b56591bf718048afa9867c8e
 Generator version: 3
 

@@ -1,7 +1,8 @@
 """Generated kernel for the shear scene -- do not edit by hand.
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
-file is stale.  Source: natmetric.scenes.shear.kernel_spec.
+file is stale.
+Source: natmetric.scenes.shear.kernel_spec.
 Symbolic input sha256: 5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19
 Generator version: 3
 

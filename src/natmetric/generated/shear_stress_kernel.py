@@ -1,7 +1,8 @@
 """Generated kernel for the shear_stress scene -- do not edit by hand.
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
-file is stale.  Source: natmetric.scenes.shear.stress_kernel_spec.
+file is stale.
+Source: natmetric.scenes.shear.stress_kernel_spec.
 Symbolic input sha256: 5efc7847e8448e52f66f2c46d7ae8c97672c2a8d5686c591ed6d87ead0feee8f
 Generator version: 3
 

@@ -1,7 +1,8 @@
 """Generated kernel for the slope scene -- do not edit by hand.
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
-file is stale.  Source: natmetric.scenes.slope.kernel_spec.
+file is stale.
+Source: natmetric.scenes.slope.kernel_spec.
 Symbolic input sha256: 2accafb24112cddd75eed657f758a947eb4572b90131bf625d7b0542b65c4a8f
 Generator version: 3
 

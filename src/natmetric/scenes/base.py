@@ -1,0 +1,353 @@
+"""A scene, declared: everything natmetric needs to derive, generate and integrate it.
+
+A :class:`Scene` holds what a scene *is* and nothing else: the labels and the
+map r(xi, t) with its unknown functions, which labels the fields depend on,
+the state (the natural left tensor b = F g_nat^-1 F^T by default, or a
+natural-metric family), the plasticity law nu(Eps), the forcing (imposed
+rates of map functions, a body force) with its schedule, named parameters
+with defaults, units and ranges, boundary conditions, the initial state and
+the observables.  :mod:`natmetric.scene_law` derives the law for it,
+:mod:`natmetric.scene_build` generates and caches its kernel and
+:mod:`natmetric.scene_run` integrates it.
+
+Units are those of section IV D of the paper: stress S, time tau0 = eta_p/S,
+length l0 = eta_p/sqrt(rho S) (so S = rho = eta_p = 1 in every formula).
+Formulas are sympy expressions; a formula given as a string is read by
+:func:`natmetric.safe_input.parse_expression`, which evaluates nothing.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import keyword
+import math
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from natmetric.errors import NatmetricInputError
+from natmetric.geometry import CARTESIAN_NAMES, T
+from natmetric.safe_input import parse_expression, reject_strings
+
+#: The time symbol of every scene.
+time = T
+
+_RANGE = re.compile(
+    r"^\s*(?:(?P<op>>=|>|<=|<)\s*(?P<bound>[-+0-9.eE]+|inf)"
+    r"|(?P<lb>[\[(])\s*(?P<lo>[-+0-9.eE]+|-inf)\s*,\s*(?P<hi>[-+0-9.eE]+|inf)\s*(?P<rb>[\])]))\s*$"
+)
+
+
+@dataclass(frozen=True)
+class Param:
+    """A named scene parameter: default value, units and the valid range.
+
+    ``valid`` is written as a comparison (``">= 0"``, ``"> 0"``) or an
+    interval (``"[0, 1)"``, ``"(0, inf)"``); empty: any finite number.
+    """
+
+    default: float
+    units: str = "-"
+    valid: str = ""
+    doc: str = ""
+
+    def __post_init__(self) -> None:
+        if self.valid and not _RANGE.match(self.valid):
+            raise NatmetricInputError(
+                f"parameter range {self.valid!r}: write '>= 0', '> 0', '[0, 1)' or '(0, inf)'"
+            )
+
+    def check(self, name: str, value: float) -> float:
+        """``value`` as a float, or a :class:`NatmetricInputError` naming the range."""
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise NatmetricInputError(f"{name} must be a number, got {value!r}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise NatmetricInputError(f"{name} ({self.units}) must be finite, got {value}")
+        if self.valid and not _in_range(value, self.valid):
+            raise NatmetricInputError(
+                f"{name} ({self.units}) must be {self.valid.strip()}, got {value}"
+            )
+        return value
+
+
+def _in_range(v: float, valid: str) -> bool:
+    m = _RANGE.match(valid)
+    assert m is not None
+    if m["op"]:
+        b = float(m["bound"])
+        return {">=": v >= b, ">": v > b, "<=": v <= b, "<": v < b}[m["op"]]
+    lo, hi = float(m["lo"]), float(m["hi"])
+    ok_lo = v >= lo if m["lb"] == "[" else v > lo
+    ok_hi = v <= hi if m["rb"] == "]" else v < hi
+    return ok_lo and ok_hi
+
+
+def left_tensor(n_d: int) -> sp.Matrix:
+    """The symmetric matrix of symbols b_ij (Cartesian names: bxx, bxz, bzz in 2-D)."""
+    names = CARTESIAN_NAMES[n_d]
+    return sp.Matrix(
+        n_d, n_d, lambda i, j: sp.Symbol(f"b{names[min(i, j)]}{names[max(i, j)]}", real=True)
+    )
+
+
+@dataclass(frozen=True)
+class LeftTensor:
+    """State: the natural left tensor b = F g_nat^-1 F^T, bounded where shears are not.
+
+    ``variables`` optionally names the integrated state variables as functions
+    of b (formulas in ``b[i, j]``, e.g. ``{"alpha": "-log(b[1, 1])", "sigma":
+    "b[0, 1]"}``): n_d (n_d + 1)/2 of them (a change of variables), or one
+    fewer, with the remaining component of b fixed by det b = 1 (the reduced
+    det-1 state of the paper's 2-D (alpha, sigma~)).  Default: the independent
+    components of b.
+    """
+
+    variables: Mapping[str, sp.Expr | str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class NaturalMetricFamily(LeftTensor):
+    """State given by a parametrized natural metric g^nat_ij(params), any size.
+
+    The family is validated against the scene's labels (det(g_nat g^-1) = 1,
+    positive definite), its parameter rates are derived from (d7) with K from
+    (r3), and the chain rule through them must give the left-tensor rates
+    with every unbounded quantity (such as X') dropping out; the kernel then
+    integrates ``variables`` (as for :class:`LeftTensor`).  ``params`` may be
+    n_d (n_d + 1)/2 - 1 (a det-1 family) or n_d (n_d + 1)/2 (a full family).
+    """
+
+    matrix: sp.MatrixBase = field(default_factory=lambda: sp.zeros(0, 0))
+    params: tuple[sp.Symbol, ...] = ()
+
+
+@dataclass(frozen=True)
+class Bingham:
+    """nu(Eps) = max(0, 1 - (sigma_Y/S)/sqrt(Eps)) in 1/tau0, (*3); ``yield_`` names
+    the parameter holding sigma_Y/S."""
+
+    yield_: str = "yield"
+
+    def nu(self, eps: sp.Expr, p: Mapping[str, sp.Symbol]) -> sp.Expr:
+        return sp.Max(0, 1 - p[self.yield_] / sp.sqrt(eps))
+
+    def code(self, eps: sp.Symbol, p: Mapping[str, sp.Symbol]) -> sp.Expr:
+        """The printed form: exactly 0 for Eps <= (sigma_Y/S)^2, so Eps = 0 never divides."""
+        Y = p[self.yield_]
+        return sp.Piecewise((0, eps <= Y**2), (1 - Y / sp.sqrt(eps), True))
+
+
+@dataclass(frozen=True)
+class Law:
+    """Any plasticity law: ``nu(eps, params)`` returns nu(Eps) in 1/tau0 as a sympy
+    expression of the strain energy Eps and the scene's parameter symbols."""
+
+    nu_of: Callable[[sp.Expr, Mapping[str, sp.Symbol]], sp.Expr]
+
+    def nu(self, eps: sp.Expr, p: Mapping[str, sp.Symbol]) -> sp.Expr:
+        return sp.sympify(self.nu_of(eps, p))
+
+    def code(self, eps: sp.Symbol, p: Mapping[str, sp.Symbol]) -> sp.Expr:
+        return self.nu(eps, p)
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """The factor f(t) on the forcing (imposed rates and body force).
+
+    ``kind``: "always" (f = 1), "step" (f = 1 for t < off, 0 after: a switch-off)
+    or "sine" (f = sin(omega t) for t < off); ``off`` and ``omega`` name
+    parameters (``off`` empty: never switched off).
+    """
+
+    kind: str = "always"
+    off: str = ""
+    omega: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("always", "step", "sine"):
+            raise NatmetricInputError(
+                f"schedule kind must be 'always', 'step' or 'sine', got {self.kind!r}"
+            )
+        if self.kind == "sine" and not self.omega:
+            raise NatmetricInputError("a sine schedule needs omega (a parameter name)")
+
+
+@dataclass(frozen=True)
+class FieldValue:
+    """Boundary condition: field (a state variable or velocity) = value at ``at``
+    ("bottom": zeta = 0, "top": zeta = H)."""
+
+    field: str
+    value: float = 0.0
+    at: str = "bottom"
+
+
+@dataclass(frozen=True)
+class FreeSurface:
+    """Boundary condition (BC.TensorP): P^ij n_j = 0 on the surface at ``at``; natmetric
+    derives the conditions on the fields (for the slope: sigma_xz = 0)."""
+
+    at: str = "top"
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A declared scene (see the module docstring); every formula is a sympy expression.
+
+    Parameters
+    ----------
+    name:
+        A short identifier (letters, digits, underscores).
+    labels:
+        The label symbols xi^i, one per dimension (1 to 3).
+    map:
+        r(xi, t), Cartesian components; may hold undefined functions of the labels
+        and :data:`time`.
+    params:
+        Named :class:`Param` (nondimensional, section IV D).  A symbol in a formula
+        whose name is a parameter's is that parameter.
+    depends_on:
+        The labels the fields depend on: () for a homogeneous scene (integrated
+        with RK4), (zeta,) for a column in zeta (Richtmyer); a 2-D label space is
+        not integrated yet.
+    drive:
+        Imposed rates of map functions, {function: rate}: d f/dt = rate (times the
+        schedule factor).
+    velocities:
+        For each map function moved by the momentum equation, the name of its
+        velocity field: {X(zeta, t): "U"}.
+    body_force:
+        Cartesian body force per unit volume rho G (scaled by the schedule).
+    state:
+        :class:`LeftTensor` (default) or :class:`NaturalMetricFamily`.
+    plasticity:
+        :class:`Bingham` (default, (*3)) or :class:`Law`.
+    schedule:
+        :class:`Schedule` of the forcing.
+    depth:
+        The parameter giving the column height H / l0 (column scenes).
+    boundary:
+        :class:`FieldValue` and :class:`FreeSurface` conditions (column scenes).
+    initial:
+        State-variable values at t = 0 (default: rest, b = 1, velocities 0).
+    observables:
+        {name: formula} in the state variables, b[i, j], the velocities and the
+        parameters.
+    """
+
+    name: str
+    labels: tuple[sp.Symbol, ...]
+    map: tuple[sp.Expr, ...]
+    params: Mapping[str, Param]
+    depends_on: tuple[sp.Symbol, ...] = ()
+    drive: Mapping[sp.Expr, sp.Expr] = field(default_factory=dict)
+    velocities: Mapping[sp.Expr, str] = field(default_factory=dict)
+    body_force: tuple[sp.Expr, ...] = ()
+    state: LeftTensor = field(default_factory=LeftTensor)
+    plasticity: Bingham | Law = field(default_factory=Bingham)
+    schedule: Schedule = field(default_factory=Schedule)
+    depth: str = ""
+    boundary: tuple[FieldValue | FreeSurface, ...] = ()
+    initial: Mapping[str, float] = field(default_factory=dict)
+    observables: Mapping[str, sp.Expr | str] = field(default_factory=dict)
+    doc: str = ""
+
+    def __post_init__(self) -> None:
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", self.name or ""):
+            raise NatmetricInputError(f"scene name must be an identifier, got {self.name!r}")
+        reject_strings(list(self.labels), f"scene {self.name}: labels")
+        reject_strings(list(self.map), f"scene {self.name}: map")
+        reject_strings(list(self.body_force), f"scene {self.name}: body_force")
+        reject_strings(list(self.drive.values()), f"scene {self.name}: drive")
+        if not 1 <= len(self.labels) <= 3 or len(self.map) != len(self.labels):
+            raise NatmetricInputError(
+                f"scene {self.name}: give 1 to 3 labels and one map component per label, got "
+                f"{len(self.labels)} labels and {len(self.map)} components"
+            )
+        for p in self.params.values():
+            if not isinstance(p, Param):
+                raise NatmetricInputError(f"scene {self.name}: params must be Param objects")
+        extra = set(self.depends_on) - set(self.labels)
+        if extra:
+            raise NatmetricInputError(f"scene {self.name}: depends_on {extra} are not labels")
+        if len(self.depends_on) > 1:
+            raise NatmetricInputError(
+                f"scene {self.name}: fields of {len(self.depends_on)} labels are not integrated "
+                "yet (homogeneous or one column label)"
+            )
+        if self.depends_on and self.depth not in self.params:
+            raise NatmetricInputError(
+                f"scene {self.name}: a column scene names its height parameter (depth=...)"
+            )
+        for name in (self.schedule.off, self.schedule.omega):
+            if name and name not in self.params:
+                raise NatmetricInputError(f"scene {self.name}: schedule names unknown {name!r}")
+
+    @property
+    def n_d(self) -> int:
+        return len(self.labels)
+
+    def symbols(self) -> dict[str, sp.Symbol]:
+        """The parameter symbols by name (real); a name that is a Python keyword gets
+        a trailing underscore in its symbol (``yield`` -> ``yield_``), as generated
+        code uses the symbols as argument names."""
+        return {n: sp.Symbol(f"{n}_" if keyword.iskeyword(n) else n, real=True)
+                for n in self.params}  # fmt: skip
+
+    def canonical(self, expr):
+        """``expr`` with every symbol named like a parameter replaced by its symbol."""
+        syms = self.symbols()
+        by_name = {**{s.name: s for s in syms.values()}, **syms}
+        expr = sp.sympify(expr)
+        return expr.xreplace({s: by_name[s.name] for s in expr.free_symbols if s.name in by_name})
+
+    def formula(self, text: sp.Expr | str, names: Mapping[str, object], what: str) -> sp.Expr:
+        """A formula given as sympy or as a string (parsed safely) in ``names``."""
+        if isinstance(text, str):
+            return parse_expression(text, {**self.symbols(), **names}, f"{self.name}: {what}")
+        return self.canonical(text)
+
+    def values(self, overrides: Mapping[str, float] | None = None) -> dict[str, float]:
+        """Parameter values: defaults updated by ``overrides``, each checked by range."""
+        overrides = dict(overrides or {})
+        unknown = sorted(set(overrides) - set(self.params))
+        if unknown:
+            raise NatmetricInputError(
+                f"scene {self.name}: unknown parameter(s) {', '.join(unknown)}; "
+                f"valid: {', '.join(self.params)}"
+            )
+        vals = {n: p.default for n, p in self.params.items()} | overrides
+        return {n: self.params[n].check(n, v) for n, v in vals.items()}
+
+    def digest(self) -> str:
+        """sha256 of the declaration (every expression by srepr, every value by repr)."""
+        h = hashlib.sha256()
+
+        def put(x) -> None:
+            if isinstance(x, sp.Basic | sp.MatrixBase):
+                h.update(sp.srepr(x).encode())
+            elif isinstance(x, Mapping):
+                for k in sorted(x, key=str):
+                    put(k)
+                    put(x[k])
+            elif isinstance(x, list | tuple):
+                for v in x:
+                    put(v)
+            elif callable(x):
+                h.update(getattr(x, "__qualname__", repr(x)).encode())
+            else:
+                h.update(repr(x).encode())
+            h.update(b"|")
+
+        for name in self.__dataclass_fields__:
+            h.update(name.encode())
+            put(getattr(self, name))
+        law = self.plasticity
+        if isinstance(law, Law):  # the law's value, not its function's name
+            eps = sp.Symbol("eps", positive=True)
+            put(law.nu(eps, self.symbols()))
+        return h.hexdigest()

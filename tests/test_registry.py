@@ -1,0 +1,51 @@
+"""natmetric.scenes.registry: scenes by name, entry point, module:NAME and file.py:NAME."""
+
+from pathlib import Path
+
+import pytest
+
+import natmetric as nm
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes import registry
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
+
+
+def test_a_scene_is_found_by_file_and_by_registered_name(example_scenes):
+    scene = nm.get_scene(f"{EXAMPLES / 'planar_extension.py'}:scene")
+    assert scene.digest() == example_scenes["planar_extension"].digest()
+    registry.register(scene)
+    assert nm.get_scene("planar_extension") is scene
+    registry.register(scene)  # the same declaration again is fine
+
+
+def test_a_different_scene_under_a_registered_name_is_refused(example_scenes):
+    registry.register(example_scenes["planar_extension"])
+    other = type(example_scenes["slope_expA"])(
+        **{**example_scenes["slope_expA"].__dict__, "name": "planar_extension"}
+    )
+    with pytest.raises(NatmetricInputError, match="different scene"):
+        registry.register(other)
+
+
+def test_an_entry_point_adds_a_scene(example_scenes, monkeypatch):
+    class EP:
+        name = "from_a_package"
+
+        def load(self):
+            return example_scenes["slope_expA"]
+
+    monkeypatch.setattr(registry, "entry_points", lambda group: [EP()])
+    monkeypatch.setattr(registry, "_REGISTRY", {})
+    assert nm.get_scene("slope_expA") is example_scenes["slope_expA"]
+
+
+def test_unknown_names_files_and_attributes_are_clear_errors():
+    with pytest.raises(NatmetricInputError, match="unknown scene 'nope'"):
+        nm.get_scene("nope")
+    with pytest.raises(NatmetricInputError, match="does not exist"):
+        nm.get_scene("missing.py:scene")
+    with pytest.raises(NatmetricInputError, match="has no attribute 'other'"):
+        nm.get_scene(f"{EXAMPLES / 'planar_extension.py'}:other")
+    with pytest.raises(NatmetricInputError, match="not a natmetric Scene"):
+        nm.get_scene("math:pi")

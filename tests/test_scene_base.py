@@ -1,0 +1,72 @@
+"""natmetric.scenes.base: the declaration refuses what it cannot mean, by name."""
+
+import pytest
+import sympy as sp
+
+import natmetric as nm
+from natmetric.errors import NatmetricInputError, StringInputError
+from natmetric.safe_input import parse_expression
+
+xi, zeta = sp.symbols("xi zeta", real=True)
+
+
+def _scene(**kw):
+    s = sp.Function("s")(nm.time)
+    base = dict(
+        name="stretch",
+        labels=(xi, zeta),
+        map=(sp.exp(s) * xi, sp.exp(-s) * zeta),
+        drive={s: sp.Symbol("rate")},
+        params={"rate": nm.Param(0.1, "1/tau0", ">= 0"), "yield": nm.Param(0.3, "sigma_Y/S",
+                                                                               "[0, 1)")},
+    )  # fmt: skip
+    return nm.Scene(**{**base, **kw})
+
+
+def test_parameters_are_checked_against_their_declared_range():
+    scene = _scene()
+    assert scene.values({"rate": 0.2}) == {"rate": 0.2, "yield": 0.3}
+    with pytest.raises(NatmetricInputError, match=r"rate \(1/tau0\) must be >= 0, got -1"):
+        scene.values({"rate": -1})
+    with pytest.raises(NatmetricInputError, match=r"yield \(sigma_Y/S\) must be \[0, 1\)"):
+        scene.values({"yield": 1.0})
+    with pytest.raises(NatmetricInputError, match=r"unknown parameter.*valid: rate, yield"):
+        scene.values({"rat": 1})
+    with pytest.raises(NatmetricInputError, match="finite"):
+        scene.values({"rate": float("inf")})
+
+
+def test_a_malformed_range_is_refused_at_declaration():
+    with pytest.raises(NatmetricInputError, match="parameter range"):
+        nm.Param(1.0, "-", "between 0 and 1")
+
+
+def test_a_string_in_the_map_is_refused_not_run(tmp_path):
+    canary = tmp_path / "ran"
+    code = f"__import__('pathlib').Path({str(canary)!r}).write_text('x')"
+    with pytest.raises(StringInputError):
+        _scene(map=(code, zeta))
+    assert not canary.exists()
+
+
+def test_formulas_are_parsed_without_evaluation(tmp_path):
+    b = nm.left_tensor(2)
+    assert parse_expression("b[0, 0] - b[1, 1]", {"b": b}) == b[0, 0] - b[1, 1]
+    assert parse_expression("-log(b[1, 1]) + 2**-1", {"b": b}) == -sp.log(b[1, 1]) + sp.Rational(
+        1, 2
+    )
+    canary = tmp_path / "ran"
+    for text in (f"__import__('pathlib').Path({str(canary)!r}).touch()", "b.T", "[x for x in b]"):
+        with pytest.raises(NatmetricInputError, match=r"not allowed|unknown name"):
+            parse_expression(text, {"b": b})
+    assert not canary.exists()
+
+
+def test_the_declaration_hash_follows_the_declaration():
+    assert _scene().digest() == _scene().digest()
+    assert _scene().digest() != _scene(params={"rate": nm.Param(0.2, "1/tau0")}).digest()
+
+
+def test_a_parameter_named_like_a_python_keyword_gets_a_safe_symbol():
+    assert _scene().symbols()["yield"].name == "yield_"
+    assert _scene().canonical(sp.Symbol("yield")) == sp.Symbol("yield_", real=True)

@@ -1,0 +1,91 @@
+"""natmetric.scene_run: declared scenes integrated; the planar extension against its closed form,
+the exp(A) column against `natmetric slope`, and the blow-up regime."""
+
+import json
+import math
+
+import pytest
+import sympy as sp
+from scipy.optimize import brentq
+
+import natmetric as nm
+from natmetric.errors import NatmetricInputError
+from natmetric.slope_flow import SlopeCase, run_slope
+
+
+def _closed_form_n1(rate: float, yield_: float) -> float:
+    """The steady n1 of rate = nu(Eps) n1 / (2 sqrt(n1^2 + 4)), Eps = sqrt(n1^2 + 4) - 2."""
+
+    def f(n1):
+        eps = math.sqrt(n1**2 + 4) - 2
+        return max(0.0, 1 - yield_ / math.sqrt(eps)) * n1 / (2 * math.sqrt(n1**2 + 4)) - rate
+
+    return brentq(f, 2 * yield_ * (1 + 1e-9), 1e3, xtol=1e-14)
+
+
+@pytest.mark.parametrize("rate", [0.01, 0.05, 0.2])
+def test_planar_extension_settles_on_the_closed_form_steady_state(example_scenes, rate):
+    res = nm.run(example_scenes["planar_extension"], {"rate": rate, "yield": 0.3}, t_end=300)
+    assert (res.status, res.regime) == ("ok", "steady")
+    assert res.observables["n1"] == pytest.approx(_closed_form_n1(rate, 0.3), abs=1e-9)
+
+
+def test_the_example_derives_the_same_closed_form(example_scenes):
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(__file__).parent.parent / "examples" / "planar_extension.py"
+    spec = importlib.util.spec_from_file_location("planar_extension_example", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    closed, n1, Y = mod.steady_rate()
+    f = sp.lambdify((n1, Y), closed)
+    assert f(_closed_form_n1(0.05, 0.3), 0.3) == pytest.approx(0.05, rel=1e-12)
+
+
+def test_extension_faster_than_half_the_relaxation_rate_blows_up_and_says_when(example_scenes):
+    res = nm.run(example_scenes["planar_extension"], {"rate": 0.6, "yield": 0.3}, t_end=300)
+    assert (res.status, res.regime) == ("runaway", "blow-up")
+    assert 20 < res.blow_up_at < 300
+    text = json.dumps(res.summary(), allow_nan=False)  # no NaN anywhere
+    assert json.loads(text)["n1"] is None
+
+
+def test_growth_that_has_not_reached_the_limit_yet_is_still_blow_up(example_scenes):
+    """rate 0.55: b_xx grows like e^(0.1 t); at t_end = 60 it is finite but no steady state."""
+    res = nm.run(example_scenes["planar_extension"], {"rate": 0.55, "yield": 0.3}, t_end=60)
+    assert (res.status, res.regime) == ("ok", "blow-up")
+    assert 30 <= res.blow_up_at <= 60
+
+
+def test_the_growth_detector_is_needed_for_that_case(example_scenes, monkeypatch):
+    from natmetric import scene_run
+
+    monkeypatch.setattr(scene_run, "GROWTH_FACTOR", math.inf)
+    res = nm.run(example_scenes["planar_extension"], {"rate": 0.55, "yield": 0.3}, t_end=60)
+    assert res.regime == "unsteady"  # without it the run would pass for a transient
+
+
+def test_the_expA_column_reports_what_natmetric_slope_reports(example_scenes):
+    case = {"h": 2.0, "forcing": 0.6, "yield": 0.3, "t_star": 50.0, "t_end": 100.0}
+    res = nm.run(example_scenes["slope_expA"], case)
+    ref = run_slope(SlopeCase(2.0, 0.6, 0.3, 50.0, 100.0))
+    assert res.cells == ref.cells and res.dt == ref.dt and res.steps == ref.steps
+    assert res.observables["alpha_wall_forced"] == pytest.approx(ref.alpha_wall_forced, abs=1e-4)
+    assert res.observables["alpha_max_residual"] == pytest.approx(ref.alpha_max_residual, abs=1e-4)
+    # the same scheme on the same variables: they agree far below the target
+    assert abs(res.observables["alpha_wall_forced"] - ref.alpha_wall_forced) < 1e-12
+
+
+def test_bad_run_settings_are_refused_by_name(example_scenes):
+    pe, col = example_scenes["planar_extension"], example_scenes["slope_expA"]
+    with pytest.raises(NatmetricInputError, match="give t_end"):
+        nm.run(pe, {"rate": 0.1})
+    with pytest.raises(NatmetricInputError, match=r"t_end \(tau0\) must be in"):
+        nm.run(pe, {"rate": 0.1}, t_end=-1)
+    with pytest.raises(NatmetricInputError, match="homogeneous: it has no cells"):
+        nm.run(pe, {"rate": 0.1}, t_end=1, cells=10)
+    with pytest.raises(NatmetricInputError, match="cells must be an integer"):
+        nm.run(col, {}, cells=10**9)
+    with pytest.raises(NatmetricInputError, match=r"h \(l0\) must be > 0"):
+        nm.run(col, {"h": 0.0})
