@@ -1,6 +1,6 @@
 """The generated kernel against its peers, in one run: `python benchmarks/solver_peers.py`.
 
-The same as `natmetric bench` (natmetric.bench holds the peers and the timing);
+The same as `natmetric bench` (natmetric.scenes.slope.bench holds the peers and the timing);
 prints a Markdown table of cell updates per second and the ratios, for the README.
 """
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import sys
 
-from natmetric.bench import GOALS, run
+from natmetric.scenes.slope.bench import GOALS, run
 
 
 def main() -> None:

@@ -26,10 +26,10 @@ import time
 def pipeline() -> dict[str, float]:
     import sympy as sp
 
-    from natmetric.constitutive import K_r3
-    from natmetric.geometry import generic_map
-    from natmetric.natural_metric import ldlt
-    from natmetric.reduction import reduce_relaxation
+    from natmetric.symbolic.constitutive import K_r3
+    from natmetric.symbolic.geometry import generic_map
+    from natmetric.symbolic.natural_metric import ldlt
+    from natmetric.symbolic.reduction import reduce_relaxation
 
     times: dict[str, float] = {}
     t0 = time.perf_counter()
@@ -58,8 +58,8 @@ def pipeline() -> dict[str, float]:
 
 
 def _peer(kind: str, queue: mp.Queue) -> None:
-    from natmetric.algebra import det_plain
-    from natmetric.geometry import generic_map
+    from natmetric.symbolic.algebra import det_plain
+    from natmetric.symbolic.geometry import generic_map
 
     m = generic_map(3)
     t = time.perf_counter()
@@ -126,7 +126,15 @@ def main() -> int:
         for jobs in (1, 2):
             t = time.perf_counter()
             rc = subprocess.run(
-                [sys.executable, "-m", "natmetric.cli", "verify", "--brief", "--jobs", str(jobs)],
+                [
+                    sys.executable,
+                    "-m",
+                    "natmetric.cli",
+                    "verify",
+                    "--brief",
+                    "--jobs",
+                    str(jobs),
+                ],
                 capture_output=True,
             ).returncode
             walls[jobs] = time.perf_counter() - t

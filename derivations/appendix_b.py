@@ -16,12 +16,12 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import adjugate_plain, det_plain
-from natmetric.constitutive import contract, elastic_energy, strain_energy, stress
-from natmetric.geometry import generic_map
-from natmetric.verification import Record, Topic
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import adjugate_plain, det_plain
+from natmetric.symbolic.constitutive import contract, elastic_energy, strain_energy, stress
+from natmetric.symbolic.geometry import generic_map
 
 topic = Topic("appendix_b", "variation of the elastic energy, Appendix B")
 

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import adjugate_plain, det_plain
-from natmetric.constitutive import (
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import adjugate_plain, det_plain
+from natmetric.symbolic.constitutive import (
     Bingham,
     K_r3,
     contract,
@@ -16,8 +17,7 @@ from natmetric.constitutive import (
     strain_energy,
     stress,
 )
-from natmetric.geometry import generic_map
-from natmetric.verification import Record, Topic
+from natmetric.symbolic.geometry import generic_map
 
 topic = Topic("constitutive", "the natural-metric law, section II C")
 

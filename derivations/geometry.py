@@ -10,10 +10,10 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric.algebra import det_plain
-from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
-from natmetric.verification import Record, Topic
+from natmetric.symbolic.algebra import det_plain
+from natmetric.symbolic.geometry import LagrangianMap, T, generic_map, label_symbols
 
 topic = Topic("geometry", "Lagrangian kinematics and covariant derivatives, Appendix A")
 

@@ -10,8 +10,7 @@ and (*3).
 from __future__ import annotations
 
 import sympy as sp
-
-from natmetric.verification import Record, Topic
+from natmetric.derivations.harness import Record, Topic
 
 topic = Topic("maxwell_1d", "the 1-D Maxwell prototype (d2)-(d5) and (h1)")
 

@@ -13,12 +13,12 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import det_plain
-from natmetric.constitutive import elastic_stress_cartesian
-from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
-from natmetric.verification import Record, Topic
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import det_plain
+from natmetric.symbolic.constitutive import elastic_stress_cartesian
+from natmetric.symbolic.geometry import LagrangianMap, T, generic_map, label_symbols
 
 topic = Topic("navier_stokes", "the Navier-Stokes limit, section II D")
 

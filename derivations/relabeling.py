@@ -17,18 +17,18 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import adjugate_plain, det_plain
-from natmetric.constitutive import (
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import adjugate_plain, det_plain
+from natmetric.symbolic.constitutive import (
     K_r3,
     elastic_stress_cartesian,
     relaxation_rate,
     strain_energy,
     stress,
 )
-from natmetric.geometry import LagrangianMap, T, label_symbols
-from natmetric.verification import Record, Topic
+from natmetric.symbolic.geometry import LagrangianMap, T, label_symbols
 
 topic = Topic("relabeling", "relabeling invariance and label-independent constraints")
 

@@ -1,7 +1,7 @@
 """Section III / Appendix A: the slope reduction (u3) ... (eqs:1D), (EqM.x), (EqM.z), (BC.p).
 
 Everything on the "derived" side comes from the general machinery
-(natmetric.geometry, .constitutive, .reduction, .momentum) applied to the
+(natmetric.symbolic.geometry, .constitutive, .reduction, .momentum) applied to the
 slope ansatz (u1) + (g1); the "printed" side is the paper's text.
 """
 
@@ -10,20 +10,20 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import det_plain
-from natmetric.constitutive import (
+from natmetric.scenes.slope.model import derive_system, slope_ansatz
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import det_plain
+from natmetric.symbolic.constitutive import (
     K_r3,
     elastic_stress_cartesian,
     strain_energy,
     stress,
 )
-from natmetric.momentum import free_surface_residual, momentum_residual, project_on_basis
-from natmetric.natural_metric import ldlt
-from natmetric.reduction import reduce_relaxation
-from natmetric.scenes.slope import derive_system, slope_ansatz
-from natmetric.verification import Record, Topic
+from natmetric.symbolic.momentum import free_surface_residual, momentum_residual, project_on_basis
+from natmetric.symbolic.natural_metric import ldlt
+from natmetric.symbolic.reduction import reduce_relaxation
 
 topic = Topic("slope_reduction", "slope flow of uniform thickness, section III and Appendix A")
 
@@ -173,7 +173,7 @@ def check_g3(rec: Record) -> None:
 
 @cache
 def _system():
-    """(eqs:1D) as the slope scene derives it (natmetric.scenes.slope.derive_system)."""
+    """(eqs:1D) as the slope scene derives it (natmetric.scenes.slope.model.derive_system)."""
     return derive_system(A)
 
 

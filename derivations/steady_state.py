@@ -1,7 +1,7 @@
 """Section IV B-C: residual tension (*n) and the steady flowing solution (z1)-(z4).
 
 The steady equations are taken from the slope system that the scene derives
-(natmetric.scenes.slope.derive_system), not retyped.  The yield height zeta_Y
+(natmetric.scenes.slope.model.derive_system), not retyped.  The yield height zeta_Y
 of Fig. E (h = 5, rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) is computed from
 (z2)-(z3) and compared with the paper's 2.58 l0.
 """
@@ -11,13 +11,13 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.constitutive import elastic_stress_cartesian, strain_energy
-from natmetric.geometry import LagrangianMap, label_symbols
-from natmetric.natural_metric import paper_g1
-from natmetric.scenes.slope import derive_system, steady_solution
-from natmetric.verification import Record, Topic
+from natmetric.scenes.slope.model import derive_system, steady_solution
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.constitutive import elastic_stress_cartesian, strain_energy
+from natmetric.symbolic.geometry import LagrangianMap, label_symbols
+from natmetric.symbolic.natural_metric import paper_g1
 
 topic = Topic("steady_state", "residual tension and the steady solution, section IV B-C")
 

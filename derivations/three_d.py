@@ -9,21 +9,21 @@ Cayley-Hamilton theorem gives tr(M^-1) = ((tr M)^2 - tr(M^2))/2, so
 
 which depends on a second invariant, not on Eps alone.  The five parameter
 rates of the L D L^T form (a1, a2, l21, l31, l32) are given in closed form
-(natmetric.reduction.ldlt_rates) and checked against the generic solve of
+(natmetric.symbolic.reduction.ldlt_rates) and checked against the generic solve of
 (d7), for a generic 3-D map and for the 3-D slope r = (xi + X, eta, zeta).
 """
 
 from __future__ import annotations
 
 import sympy as sp
+from natmetric.derivations.harness import Record, Topic
 
-from natmetric import symbols as sy
-from natmetric.algebra import adjugate_plain, det_plain
-from natmetric.constitutive import K_r3, contract, strain_energy
-from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
-from natmetric.natural_metric import ldlt
-from natmetric.reduction import ldlt_consistency, ldlt_rates, reduce_relaxation
-from natmetric.verification import Record, Topic
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import adjugate_plain, det_plain
+from natmetric.symbolic.constitutive import K_r3, contract, strain_energy
+from natmetric.symbolic.geometry import LagrangianMap, T, generic_map, label_symbols
+from natmetric.symbolic.natural_metric import ldlt
+from natmetric.symbolic.reduction import ldlt_consistency, ldlt_rates, reduce_relaxation
 
 topic = Topic("three_d", "K and the reduced relaxation law in 3-D (L D L^T)")
 
@@ -137,7 +137,7 @@ def check_slope_3d(rec: Record) -> None:
     "d_t b = L b + b L^T + nu (K 1 - b) for b = F g_nat^-1 F^T; steady K^3 + K s^2 = 1",
 )
 def check_slope_3d_left_tensor(rec: Record) -> None:
-    from natmetric.scenes.slope3d import B_COMPONENTS, derive_system, steady_polynomial
+    from natmetric.scenes.slope3d.model import B_COMPONENTS, derive_system, steady_polynomial
 
     system = derive_system()
     Bm = sp.zeros(3, 3)

@@ -12,7 +12,7 @@ same declaration and compares it with the integration at four rates.
 import sympy as sp
 
 import natmetric as nm
-from natmetric.algebra import compare
+from natmetric.symbolic.algebra import compare
 
 xi, zeta = sp.symbols("xi zeta", real=True)
 s = sp.Function("s")(nm.time)

@@ -9,9 +9,9 @@ Prints d_t(alpha, sigma~, U) as the symbolic core derives them from (u1) and
 """
 
 import sympy as sp
+from natmetric.derivations.harness import compact
 
-from natmetric.scenes.slope import derive_system
-from natmetric.verification import compact
+from natmetric.scenes.slope.model import derive_system
 
 system = derive_system()
 for field in system.fields:

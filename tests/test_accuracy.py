@@ -1,10 +1,10 @@
-"""natmetric.accuracy: the resolution a target accuracy asks for, and that it holds."""
+"""natmetric.scenes.slope.accuracy: the resolution a target accuracy asks for, and that it holds."""
 
 import pytest
 
 from natmetric import NatmetricInputError
-from natmetric.accuracy import DEFAULT_ACCURACY, cells_for, predicted_error
-from natmetric.slope_flow import SlopeCase, run_slope
+from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY, cells_for, predicted_error
+from natmetric.scenes.slope.flow import SlopeCase, run_slope
 
 
 def test_cells_grow_as_the_target_tightens_and_thick_unsteady_layers_need_more():

@@ -1,9 +1,9 @@
-"""natmetric.algebra: exact and numeric identity checks, plain determinants."""
+"""natmetric.symbolic.algebra: exact and numeric identity checks, plain determinants."""
 
 import numpy as np
 import sympy as sp
 
-from natmetric.algebra import (
+from natmetric.symbolic.algebra import (
     adjugate_plain,
     compare,
     det_plain,

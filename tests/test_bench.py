@@ -1,4 +1,4 @@
-"""natmetric.bench: every peer reports, in one JSON object (figures are not asserted:
+"""natmetric.scenes.slope.bench: every peer reports, in one JSON object (figures are not asserted:
 speed lives in the benchmark, not in tests)."""
 
 import json

@@ -5,9 +5,10 @@ import json
 import numpy as np
 import pytest
 
-from natmetric import NatmetricInputError, codegen
-from natmetric.brick_flow import run_brick
+from natmetric import NatmetricInputError
 from natmetric.cli import main
+from natmetric.codegen import committed
+from natmetric.scenes.brick.flow import run_brick
 
 
 @pytest.fixture(scope="module")
@@ -50,6 +51,6 @@ def test_brick_cli_json_and_bad_input(capsys):
 
 
 def test_brick_kernels_are_generated_and_fresh():
-    names = [t.module for t in codegen.targets()]
+    names = [t.module for t in committed.targets()]
     assert "brick_bingham_kernel" in names and "brick_unified_kernel" in names
-    assert codegen.stale() == []
+    assert committed.stale() == []

@@ -1,4 +1,4 @@
-"""natmetric.codegen: the committed kernel is fresh, staleness is caught, and the compiled
+"""natmetric.codegen.render: the committed kernel is fresh, staleness is caught, and the compiled
 kernel, its numpy reference and the symbolic system agree."""
 
 import random
@@ -7,35 +7,35 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from natmetric import codegen
-from natmetric import symbols as sy
 from natmetric.cli import main
+from natmetric.codegen import committed
 from natmetric.generated import slope_kernel as k
-from natmetric.scenes.slope import derive_system
+from natmetric.scenes.slope.model import derive_system
+from natmetric.symbolic import symbols as sy
 
 
 def test_committed_kernel_is_fresh(capsys):
-    assert codegen.stale() == []
+    assert committed.stale() == []
     assert main(["codegen", "--check"]) == 0
     assert "fresh" in capsys.readouterr().out
 
 
 def test_a_stale_copy_is_detected(tmp_path, monkeypatch, capsys):
-    for t in codegen.targets():
+    for t in committed.targets():
         (tmp_path / t.path.name).write_text(t.path.read_text())
-    text = codegen.targets()[0].path.read_text()
+    text = committed.targets()[0].path.read_text()
     (tmp_path / "slope_kernel.py").write_text(
         text.replace("r_U = body_force + d_sigma", "r_U = body_force + 2*d_sigma")
     )
-    monkeypatch.setattr(codegen, "GENERATED_DIR", tmp_path)
-    assert codegen.stale() == ["slope_kernel"]
+    monkeypatch.setattr(committed, "GENERATED_DIR", tmp_path)
+    assert committed.stale() == ["slope_kernel"]
     assert main(["codegen", "--check"]) == 1
     assert "stale" in capsys.readouterr().err
 
 
 def test_header_names_the_command_and_the_input_hash():
-    text = codegen.targets()[0].path.read_text()
-    spec = codegen.targets()[0].build()
+    text = committed.targets()[0].path.read_text()
+    spec = committed.targets()[0].build()
     assert "natmetric codegen" in text and spec.digest() in text
     assert spec.digest() == k.SOURCE_SHA256
 

@@ -1,10 +1,10 @@
-"""natmetric.constitutive: K derived from the constraint, the Bingham law, the stress."""
+"""natmetric.symbolic.constitutive: K derived from the constraint, the Bingham law, the stress."""
 
 import sympy as sp
 
-from natmetric import symbols as sy
-from natmetric.algebra import adjugate_plain, compare, det_plain
-from natmetric.constitutive import Bingham, ConstantRate, K_r3, derive_K, stress
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import adjugate_plain, compare, det_plain
+from natmetric.symbolic.constitutive import Bingham, ConstantRate, K_r3, derive_K, stress
 
 
 def test_derived_K_is_r3_for_every_dimension():

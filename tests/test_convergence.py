@@ -1,9 +1,9 @@
-"""natmetric.convergence: the exact elastic solution, and convergence towards it."""
+"""natmetric.scenes.slope.convergence: the exact elastic solution, and convergence towards it."""
 
 import numpy as np
 
-from natmetric.convergence import _invariant, elastic_exact, elastic_points, orders
-from natmetric.slope_flow import SlopeCase, column, integrate_column
+from natmetric.scenes.slope.convergence import _invariant, elastic_exact, elastic_points, orders
+from natmetric.scenes.slope.flow import SlopeCase, column, integrate_column
 
 
 def test_elastic_exact_meets_the_boundary_conditions_and_the_period():

@@ -4,9 +4,9 @@ import json
 
 import sympy as sp
 
-from natmetric import symbols as sy
 from natmetric.cli import main
-from natmetric.scenes.slope import derive_system
+from natmetric.scenes.slope.model import derive_system
+from natmetric.symbolic import symbols as sy
 
 
 def test_derive_slope_json_parses_to_the_derived_rates(capsys):

@@ -11,8 +11,8 @@ import pytest
 
 from natmetric.cli import main
 from natmetric.errors import NatmetricInputError
-from natmetric.slope_flow import SlopeCase, run_slope, steady_prediction
-from natmetric.sweep import read_results, run_sweep
+from natmetric.scenes.slope.flow import SlopeCase, run_slope, steady_prediction
+from natmetric.scenes.slope.sweep import read_results, run_sweep
 
 
 def _all_finite(result) -> bool:

@@ -1,11 +1,11 @@
-"""natmetric.geometry: the slope map (u1), explicit maps, and bad input."""
+"""natmetric.symbolic.geometry: the slope map (u1), explicit maps, and bad input."""
 
 import pytest
 import sympy as sp
 
 from natmetric import LabelCountError, SingularMapError
-from natmetric.algebra import compare
-from natmetric.geometry import LagrangianMap, T, generic_map, label_symbols
+from natmetric.symbolic.algebra import compare
+from natmetric.symbolic.geometry import LagrangianMap, T, generic_map, label_symbols
 
 xi, zeta = label_symbols(2)
 

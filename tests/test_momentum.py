@@ -1,11 +1,11 @@
-"""natmetric.momentum: (d1) and (BC.TensorP) on states whose answer is known."""
+"""natmetric.symbolic.momentum: (d1) and (BC.TensorP) on states whose answer is known."""
 
 import sympy as sp
 
-from natmetric import symbols as sy
-from natmetric.algebra import compare
-from natmetric.geometry import LagrangianMap, label_symbols
-from natmetric.momentum import free_surface_residual, momentum_residual
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import compare
+from natmetric.symbolic.geometry import LagrangianMap, label_symbols
+from natmetric.symbolic.momentum import free_surface_residual, momentum_residual
 
 xi, zeta = label_symbols(2)
 

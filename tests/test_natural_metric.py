@@ -1,4 +1,4 @@
-"""natmetric.natural_metric: (g1), L D L^T for any n_d, and validation of user metrics."""
+"""natmetric.symbolic.natural_metric: (g1), L D L^T for any n_d, and validation of user metrics."""
 
 import pytest
 import sympy as sp
@@ -11,9 +11,9 @@ from natmetric import (
     NotSymmetricError,
     StringInputError,
 )
-from natmetric.algebra import compare, det_plain
-from natmetric.geometry import LagrangianMap
-from natmetric.natural_metric import NaturalMetric, ldlt, paper_g1
+from natmetric.symbolic.algebra import compare, det_plain
+from natmetric.symbolic.geometry import LagrangianMap
+from natmetric.symbolic.natural_metric import NaturalMetric, ldlt, paper_g1
 
 
 @pytest.mark.parametrize("n", [1, 2, 3])

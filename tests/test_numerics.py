@@ -3,36 +3,36 @@
 import subprocess
 import sys
 
-from natmetric import codegen
+from natmetric.codegen import committed, render
 from natmetric.generated import shear_kernel, slope_kernel
 from natmetric.numerics import richtmyer, rk4, schedules
 
 
 def test_generated_modules_carry_the_integrator_templates_verbatim():
-    text = codegen.targets()[0].path.read_text()
+    text = committed.targets()[0].path.read_text()
     for module in (schedules, richtmyer):
-        assert "\n".join(codegen.template(module)) in text
+        assert "\n".join(render.template(module)) in text
     assert (
-        "\n".join(codegen.template(rk4)) in (codegen.GENERATED_DIR / "shear_kernel.py").read_text()
+        "\n".join(render.template(rk4)) in (committed.GENERATED_DIR / "shear_kernel.py").read_text()
     )
     assert hasattr(slope_kernel, "integrate_column") and not hasattr(slope_kernel, "integrate_ode")
     assert hasattr(shear_kernel, "integrate_ode") and not hasattr(shear_kernel, "integrate_column")
 
 
 def test_an_edited_template_makes_the_committed_kernels_stale(monkeypatch):
-    original = codegen.template
+    original = render.template
 
     def edited(module):
         lines = original(module)
         return [ln.replace("CHECK_EVERY == 0", "CHECK_EVERY == 1") for ln in lines]
 
-    monkeypatch.setattr(codegen, "template", edited)
-    assert "slope_kernel" in codegen.stale()
+    monkeypatch.setattr(render, "template", edited)
+    assert "slope_kernel" in committed.stale()
 
 
 def test_a_second_process_loads_the_column_integrator_from_the_disk_cache():
     probe = (
-        "from natmetric.slope_flow import column; col = column();"
+        "from natmetric.scenes.slope.flow import column; col = column();"
         "print(sum(col.kernel.integrate_column.stats.cache_hits.values()))"
     )
     runs = [

@@ -19,7 +19,7 @@ def test_paper_quick_writes_figures_and_reports(tmp_path, capsys):
     assert "zeta_Y analytic (paper 2.58): 2.58" in out
     assert "max |deviation from (*r)| there" in out
     # Fig. A1's bound, on the computed CSV: every steady flow within 1 % of (z4)
-    from natmetric.sweep import read_results
+    from natmetric.scenes.slope.sweep import read_results
 
     rows = read_results(tmp_path / "fig_a1.csv")
     steady = [r for r in rows if r["wall_steady"] and r["flow_steady"]]

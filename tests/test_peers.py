@@ -1,10 +1,11 @@
-"""natmetric.peers: the benchmark's peers integrate the same scheme as the generated kernel."""
+"""natmetric.scenes.slope.peers: the benchmark's peers integrate the same scheme as the
+generated kernel."""
 
 import numpy as np
 import pytest
 
-from natmetric.peers import hand_integrate, mol_integrate, numpy_integrate
-from natmetric.slope_flow import SlopeCase, column, integrate_column
+from natmetric.scenes.slope.flow import SlopeCase, column, integrate_column
+from natmetric.scenes.slope.peers import hand_integrate, mol_integrate, numpy_integrate
 
 CASE = SlopeCase(h=2.0, forcing=0.6, yield_=0.3, t_star=3.0, t_end=6.0, cells=40)
 

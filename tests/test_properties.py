@@ -1,6 +1,6 @@
 """Property tests on numbers (hypothesis): invariance, positivity, K, det along the flow.
 
-The law is the one lambdified from the symbolic layer (natmetric.pointwise).
+The law is the one lambdified from the symbolic layer (natmetric.symbolic.pointwise).
 Each property is a small function returning True/False, so the same function
 is shown to *reject* a deliberately broken law: delta^ij in place of g^ij in
 (d6) fails relabeling invariance, and a wrong K fails det(g_nat g^-1) = 1.
@@ -15,8 +15,8 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from natmetric.constitutive import stress
-from natmetric.pointwise import law, symbols_for
+from natmetric.symbolic.constitutive import stress
+from natmetric.symbolic.pointwise import law, symbols_for
 
 DIMS = st.sampled_from([1, 2, 3])
 SETTINGS = settings(max_examples=60, deadline=None)

@@ -1,14 +1,14 @@
-"""natmetric.reduction: parameter rates from (d7) and the consistency residual."""
+"""natmetric.symbolic.reduction: parameter rates from (d7) and the consistency residual."""
 
 import pytest
 import sympy as sp
 
 from natmetric import LabelCountError
-from natmetric import symbols as sy
-from natmetric.algebra import compare
-from natmetric.constitutive import K_r3
-from natmetric.natural_metric import ldlt, paper_g1
-from natmetric.reduction import ldlt_rates, reduce_relaxation
+from natmetric.symbolic import symbols as sy
+from natmetric.symbolic.algebra import compare
+from natmetric.symbolic.constitutive import K_r3
+from natmetric.symbolic.natural_metric import ldlt, paper_g1
+from natmetric.symbolic.reduction import ldlt_rates, reduce_relaxation
 
 a, b, c = sp.symbols("alpha beta c", real=True)  # c = X'
 G_INV = sp.Matrix([[1 + c**2, -c], [-c, 1]])  # (u3) inverted

@@ -5,7 +5,7 @@ import sympy as sp
 
 import natmetric as nm
 from natmetric.errors import NatmetricInputError, StringInputError
-from natmetric.safe_input import parse_expression
+from natmetric.symbolic.safe_input import parse_expression
 
 xi, zeta = sp.symbols("xi zeta", real=True)
 

@@ -1,4 +1,4 @@
-"""natmetric.scene_build: a user scene's code goes to the cache, never into the package, and a
+"""natmetric.codegen.build: a user scene's code goes to the cache, never into the package, and a
 second process loads its compiled kernel from disk."""
 
 import os
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import natmetric
 from natmetric.cli import main
-from natmetric.scene_build import build, cache_root, key
+from natmetric.codegen.build import build, cache_root, key
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
 
@@ -35,10 +35,10 @@ def test_codegen_writes_a_scene_to_a_chosen_directory(tmp_path, capsys):
 def test_a_second_process_loads_the_scene_kernel_without_compiling():
     probe = (
         "import numpy as np; from natmetric.scenes.registry import get_scene;"
-        "from natmetric.scene_run import run;"
+        "from natmetric.studies.run import run;"
         f"s = get_scene({str(EXAMPLES / 'planar_extension.py')!r} + ':scene');"
         "run(s, {'rate': 0.1}, t_end=1.0);"
-        "from natmetric.scene_build import build; k = build(s);"
+        "from natmetric.codegen.build import build; k = build(s);"
         "print(sum(k.integrate_ode.stats.cache_hits.values()))"
     )
     env = dict(os.environ)

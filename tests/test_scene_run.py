@@ -1,4 +1,4 @@
-"""natmetric.scene_run: declared scenes integrated; the planar extension against its closed form,
+"""natmetric.studies.run: declared scenes integrated; the planar extension against its closed form,
 the exp(A) column against `natmetric slope`, and the blow-up regime."""
 
 import json
@@ -10,7 +10,7 @@ from scipy.optimize import brentq
 
 import natmetric as nm
 from natmetric.errors import NatmetricInputError
-from natmetric.slope_flow import SlopeCase, run_slope
+from natmetric.scenes.slope.flow import SlopeCase, run_slope
 
 
 def _closed_form_n1(rate: float, yield_: float) -> float:
@@ -59,7 +59,7 @@ def test_growth_that_has_not_reached_the_limit_yet_is_still_blow_up(example_scen
 
 
 def test_the_growth_detector_is_needed_for_that_case(example_scenes, monkeypatch):
-    from natmetric import scene_run
+    from natmetric.studies import run as scene_run
 
     monkeypatch.setattr(scene_run, "GROWTH_FACTOR", math.inf)
     res = nm.run(example_scenes["planar_extension"], {"rate": 0.55, "yield": 0.3}, t_end=60)

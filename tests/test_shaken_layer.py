@@ -3,8 +3,8 @@
 import pytest
 
 from natmetric import NatmetricInputError
-from natmetric.slope_flow import SlopeCase, run_slope
-from natmetric.sweep import preset
+from natmetric.scenes.slope.flow import SlopeCase, run_slope
+from natmetric.scenes.slope.sweep import preset
 
 
 def shake(amplitude, omega=0.3, t_end=200):

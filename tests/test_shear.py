@@ -8,8 +8,8 @@ import sympy as sp
 
 from natmetric import NatmetricInputError
 from natmetric.cli import main
-from natmetric.scenes.shear import SHEAR_RATE, derive_system
-from natmetric.shear_flow import bingham_table, run_shear
+from natmetric.scenes.shear.flow import bingham_table, run_shear
+from natmetric.scenes.shear.model import SHEAR_RATE, derive_system
 
 
 def test_derived_rates_are_the_slope_ones_with_a_uniform_shear_rate():
@@ -51,7 +51,7 @@ def test_shear_cli_and_bad_input(capsys):
 
 
 def test_imposed_stress_gives_zero_rate_below_yield():
-    from natmetric.shear_flow import run_stress
+    from natmetric.scenes.shear.flow import run_stress
 
     for s in (0.0, 0.1, 0.29):
         r = run_stress(s, 0.3)
@@ -59,7 +59,7 @@ def test_imposed_stress_gives_zero_rate_below_yield():
 
 
 def test_imposed_stress_and_imposed_rate_agree_above_yield():
-    from natmetric.shear_flow import run_stress
+    from natmetric.scenes.shear.flow import run_stress
 
     by_rate = run_shear(0.2, 0.3)
     by_stress = run_stress(by_rate.sigma, 0.3)

@@ -1,4 +1,4 @@
-"""The 3-D slope (natmetric.scenes.slope3d, natmetric.slope3d_flow): derivation checks
+"""The 3-D slope (natmetric.scenes.slope3d.model, natmetric.scenes.slope3d.flow): derivation checks
 that catch wrong forms, the steady state against its derived polynomial, and the
 answers to section V A's conjecture."""
 
@@ -8,12 +8,12 @@ import math
 import pytest
 import sympy as sp
 
-from natmetric import symbols as sy
 from natmetric.cli import main
-from natmetric.kernel_spec import checked_rewrite
-from natmetric.scenes.slope3d import FIELDS, derive_system, kernel_spec, steady_polynomial
-from natmetric.slope3d_flow import run_slope3d, steady_alpha3
-from natmetric.slope_flow import SlopeCase
+from natmetric.codegen.spec import checked_rewrite
+from natmetric.scenes.slope.flow import SlopeCase
+from natmetric.scenes.slope3d.flow import run_slope3d, steady_alpha3
+from natmetric.scenes.slope3d.model import FIELDS, derive_system, kernel_spec, steady_polynomial
+from natmetric.symbolic import symbols as sy
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import pytest
 
 from natmetric import NatmetricInputError
 from natmetric.cli import main
-from natmetric.slope_flow import SlopeCase, run_slope, steady_prediction
+from natmetric.scenes.slope.flow import SlopeCase, run_slope, steady_prediction
 
 
 @pytest.fixture(scope="module")
@@ -217,7 +217,7 @@ def test_energy_budget_closes_at_second_order():
 
 
 def test_the_elastic_threshold_sits_at_half_the_yield_stress():
-    from natmetric.paper import elastic_threshold
+    from natmetric.scenes.slope.paper import elastic_threshold
 
     x = elastic_threshold(steps=8)
     assert 0.49 < x < 0.52  # paper: 1/2 (the start-up overshoot doubles the wall stress)

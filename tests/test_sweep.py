@@ -1,4 +1,4 @@
-"""natmetric.sweep: inputs, errors with line numbers, per-case writing and resume."""
+"""natmetric.scenes.slope.sweep: inputs, errors with line numbers, per-case writing and resume."""
 
 import csv
 import multiprocessing
@@ -10,8 +10,14 @@ import pytest
 
 from natmetric import NatmetricInputError
 from natmetric.cli import main
-from natmetric.slope_flow import SlopeCase
-from natmetric.sweep import cases_from_csv, cases_from_toml, load_cases, preset, run_sweep
+from natmetric.scenes.slope.flow import SlopeCase
+from natmetric.scenes.slope.sweep import (
+    cases_from_csv,
+    cases_from_toml,
+    load_cases,
+    preset,
+    run_sweep,
+)
 
 SMALL = "h,forcing,yield,t_star,t_end,cells\n1,0.2,0.3,5,10,20\n1,0.4,0.3,5,10,20\n"
 
@@ -168,7 +174,7 @@ def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
 
 def test_an_unreachable_scheduler_is_a_clear_error(tmp_path, capsys, monkeypatch):
     pytest.importorskip("distributed")
-    import natmetric.sweep as sweep
+    import natmetric.scenes.slope.sweep as sweep
 
     monkeypatch.setattr(sweep, "CONNECT_TIMEOUT", 2)
     src = tmp_path / "c.csv"

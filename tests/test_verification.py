@@ -1,9 +1,8 @@
-"""natmetric.verification: checks fail loudly on a mismatch and on a crash."""
+"""natmetric.derivations.harness: checks fail loudly on a mismatch and on a crash."""
 
 import pytest
 import sympy as sp
-
-from natmetric.verification import CheckFailed, Printer, Record, Topic
+from natmetric.derivations.harness import CheckFailed, Printer, Record, Topic
 
 x = sp.Symbol("x")
 

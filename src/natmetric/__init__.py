@@ -44,8 +44,8 @@ _LAZY = {
     "FreeSurface": ("natmetric.scenes.base", "FreeSurface"),
     "left_tensor": ("natmetric.scenes.base", "left_tensor"),
     "time": ("natmetric.scenes.base", "time"),
-    "derive": ("natmetric.scene_law", "derive"),
-    "run": ("natmetric.scene_run", "run"),
+    "derive": ("natmetric.scenes.law", "derive"),
+    "run": ("natmetric.studies.run", "run"),
     "get_scene": ("natmetric.scenes.registry", "get_scene"),
 }
 

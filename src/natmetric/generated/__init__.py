@@ -1,1 +1,1 @@
-"""Generated kernels (see natmetric.codegen); do not edit."""
+"""Generated kernels (see natmetric.codegen.render); do not edit."""

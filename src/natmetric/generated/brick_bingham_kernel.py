@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.brick.bingham_spec.
+Source: natmetric.scenes.brick.model.bingham_spec.
 Symbolic input sha256: ebdeac5306b16350cd467c9993fd7ed78ab79295b56591bf718048afa9867c8e
 Generator version: 3
 

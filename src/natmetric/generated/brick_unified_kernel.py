@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.brick.unified_spec.
+Source: natmetric.scenes.brick.model.unified_spec.
 Symbolic input sha256: 6c92aa196f40150b40f3df4023d1577cbe4885613d1fb225be77ac37eea797d3
 Generator version: 3
 

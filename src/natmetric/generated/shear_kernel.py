@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.shear.kernel_spec.
+Source: natmetric.scenes.shear.model.kernel_spec.
 Symbolic input sha256: 5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19
 Generator version: 3
 

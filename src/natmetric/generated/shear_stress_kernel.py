@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.shear.stress_kernel_spec.
+Source: natmetric.scenes.shear.model.stress_kernel_spec.
 Symbolic input sha256: 5efc7847e8448e52f66f2c46d7ae8c97672c2a8d5686c591ed6d87ead0feee8f
 Generator version: 3
 

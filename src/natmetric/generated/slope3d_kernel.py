@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.slope3d.kernel_spec.
+Source: natmetric.scenes.slope3d.model.kernel_spec.
 Symbolic input sha256: 6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c
 Generator version: 3
 

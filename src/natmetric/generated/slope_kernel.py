@@ -2,7 +2,7 @@
 
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
-Source: natmetric.scenes.slope.kernel_spec.
+Source: natmetric.scenes.slope.model.kernel_spec.
 Symbolic input sha256: 2accafb24112cddd75eed657f758a947eb4572b90131bf625d7b0542b65c4a8f
 Generator version: 3
 

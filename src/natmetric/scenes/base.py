@@ -6,14 +6,14 @@ the state (the natural left tensor b = F g_nat^-1 F^T by default, or a
 natural-metric family), the plasticity law nu(Eps), the forcing (imposed
 rates of map functions, a body force) with its schedule, named parameters
 with defaults, units and ranges, boundary conditions, the initial state and
-the observables.  :mod:`natmetric.scene_law` derives the law for it,
-:mod:`natmetric.scene_build` generates and caches its kernel and
-:mod:`natmetric.scene_run` integrates it.
+the observables.  :mod:`natmetric.scenes.law` derives the law for it,
+:mod:`natmetric.codegen.build` generates and caches its kernel and
+:mod:`natmetric.studies.run` integrates it.
 
 Units are those of section IV D of the paper: stress S, time tau0 = eta_p/S,
 length l0 = eta_p/sqrt(rho S) (so S = rho = eta_p = 1 in every formula).
 Formulas are sympy expressions; a formula given as a string is read by
-:func:`natmetric.safe_input.parse_expression`, which evaluates nothing.
+:func:`natmetric.symbolic.safe_input.parse_expression`, which evaluates nothing.
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from natmetric.errors import NatmetricInputError
-from natmetric.geometry import CARTESIAN_NAMES, T
-from natmetric.safe_input import parse_expression, reject_strings
+from natmetric.symbolic.geometry import CARTESIAN_NAMES, T
+from natmetric.symbolic.safe_input import parse_expression, reject_strings
 
 #: The time symbol of every scene.
 time = T

@@ -1,0 +1,69 @@
+"""The built-in kernels: the committed modules under natmetric.generated, drift-checked.
+
+:func:`targets` lists them (each scene's kernel specs); :func:`write_all`
+regenerates them (``natmetric codegen``) and :func:`stale` names those whose
+committed file differs from a fresh rendering (``natmetric codegen --check``,
+and a test).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from natmetric.codegen.render import render
+from natmetric.codegen.spec import KernelSpec
+
+GENERATED_DIR = Path(__file__).parent.parent / "generated"
+
+
+@dataclass(frozen=True)
+class Target:
+    """One generated module: its file name and the function building its spec."""
+
+    module: str
+    build: Callable[[], KernelSpec]
+
+    @property
+    def path(self) -> Path:
+        return GENERATED_DIR / f"{self.module}.py"
+
+
+def targets() -> list[Target]:
+    from natmetric.scenes.brick.model import bingham_spec, unified_spec
+    from natmetric.scenes.shear.model import kernel_spec as shear_spec
+    from natmetric.scenes.shear.model import stress_kernel_spec
+    from natmetric.scenes.slope.model import kernel_spec as slope_spec
+    from natmetric.scenes.slope3d.model import kernel_spec as slope3d_spec
+
+    return [
+        Target("slope_kernel", slope_spec),
+        Target("slope3d_kernel", slope3d_spec),
+        Target("shear_kernel", shear_spec),
+        Target("shear_stress_kernel", stress_kernel_spec),
+        Target("brick_bingham_kernel", bingham_spec),
+        Target("brick_unified_kernel", unified_spec),
+    ]
+
+
+def write_all() -> list[Path]:
+    """Regenerate every target; return the paths written."""
+    GENERATED_DIR.mkdir(exist_ok=True)
+    init = GENERATED_DIR / "__init__.py"
+    if not init.exists():
+        init.write_text('"""Generated kernels (see natmetric.codegen.render); do not edit."""\n')
+    out = []
+    for t in targets():
+        t.path.write_text(render(t.build()))
+        out.append(t.path)
+    return out
+
+
+def stale() -> list[str]:
+    """Names of targets whose committed file differs from a fresh generation."""
+    bad = []
+    for t in targets():
+        if not t.path.exists() or t.path.read_text() != render(t.build()):
+            bad.append(t.module)
+    return bad

@@ -1,0 +1,251 @@
+"""Code generation: a scene's :class:`KernelSpec` -> a committed Python module.
+
+The generated module holds, for each scene, a numba-compiled pointwise kernel
+``rates(fields..., d_fields..., params...)`` returning the time derivative of
+every field, and a plain-numpy reference ``rates_numpy`` with the same
+signature working on arrays.  Common subexpressions are shared (one exp per
+point).  The header names the command that regenerates the file and the
+sha256 of the symbolic input; ``natmetric codegen --check`` fails when the
+committed file differs from what the symbolic layer generates now.
+"""
+
+from __future__ import annotations
+
+import inspect
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+from natmetric.codegen.spec import KernelSpec
+
+GENERATOR_VERSION = "3"
+#: Marks where a numerics template's copied part starts.
+TEMPLATE_MARKER = "# --- copied into generated modules below this line ---"
+
+
+def _body(spec: KernelSpec, printer, indent: str = "    ") -> list[str]:
+    """Auxiliaries in order (each may use the ones before), then the rates with
+    their common subexpressions shared."""
+    lines = [f"{indent}{name} = {printer.doprint(expr)}" for name, expr in spec.aux]
+    reps, reduced = sp.cse(
+        list(spec.rates), symbols=sp.numbered_symbols("_x"), optimizations="basic"
+    )
+    lines += [f"{indent}{printer.doprint(s)} = {printer.doprint(e)}" for s, e in reps]
+    outs = []
+    for name, expr in zip(spec.fields, reduced, strict=True):
+        lines.append(f"{indent}r_{name} = {printer.doprint(expr)}")
+        outs.append(f"r_{name}")
+    lines.append(f"{indent}return {', '.join(outs)}{',' if len(outs) == 1 else ''}")
+    return lines
+
+
+def _needed(spec: KernelSpec, expr: sp.Expr, printer) -> list[str]:
+    """Lines unpacking q, p and computing the auxiliaries that ``expr`` uses, in order."""
+    need = {str(s) for s in expr.free_symbols}
+    aux_lines = []
+    for name, aux in reversed(spec.aux):
+        if name in need:
+            aux_lines.insert(0, f"    {name} = {printer.doprint(aux)}")
+            need |= {str(s) for s in aux.free_symbols}
+    unpack = [f"    {n} = q[{k}]" for k, n in enumerate(spec.fields) if n in need]
+    unpack += [f"    {n} = p[{k}]" for k, n in enumerate(spec.params) if n in need]
+    return unpack + aux_lines
+
+
+def characteristic_speed(spec: KernelSpec) -> sp.Expr:
+    """max |lambda| over the eigenvalues of A = d(rates)/d(d_fields), derived here."""
+    d_syms = [spec.symbol(f"d_{f}") for f in spec.fields]
+    A = sp.Matrix([[sp.diff(r, d) for d in d_syms] for r in spec.rates])
+    lams = [sp.simplify(lam) for lam in A.eigenvals()]
+    nonzero = [sp.Abs(lam) for lam in lams if lam != 0]
+    if not nonzero:
+        return sp.Integer(0)
+    return nonzero[0] if len(set(nonzero)) == 1 or len(nonzero) == 1 else sp.Max(*nonzero)
+
+
+def has_gradients(spec: KernelSpec) -> bool:
+    """Whether the rates hold d/dzeta terms: a column scene (Richtmyer), else 0-D (RK4)."""
+    d_syms = {spec.symbol(f"d_{f}") for f in spec.fields}
+    return any(r.free_symbols & d_syms for r in spec.rates)
+
+
+def template(module) -> list[str]:
+    """The lines of a numerics template below its marker (see natmetric.numerics)."""
+    text = inspect.getsource(module)
+    if TEMPLATE_MARKER not in text:
+        raise ValueError(f"{module.__name__} has no template marker")
+    return text.split(TEMPLATE_MARKER, 1)[1].strip("\n").splitlines()
+
+
+def _integrator(spec: KernelSpec) -> list[str]:
+    """The integrator for the spec: the schedules and the Richtmyer column template,
+    or RK4 for a 0-D scene, with the constants they use written out (so the file,
+    and with it numba's on-disk cache, changes whenever they do)."""
+    from natmetric.numerics import problem, richtmyer, rk4, schedules
+
+    names = ("OK", "NON_FINITE", "RUNAWAY", "CFL_EXCEEDED", "CFL_LIMIT", "CHECK_EVERY")
+    consts = [f"{n} = {getattr(problem, n)!r}" for n in names]
+    body = template(richtmyer if has_gradients(spec) else rk4)
+    return ["", "", "# --- the integrator (natmetric.numerics templates) ---", "", *consts,
+            "", *template(schedules), "", "", *body]  # fmt: skip
+
+
+def _interior(spec: KernelSpec) -> list[str]:
+    """``interior(q, half, new, dz, dt, p)``: both Richtmyer stages at the midpoints
+    and interior nodes (natmetric.numerics.richtmyer), the fields unrolled into
+    scalars so the inner loops hold no small arrays; only for column scenes."""
+    if not has_gradients(spec):
+        return []
+    fs = spec.fields
+    rows = [f"    q_{f}, h_{f}, n_{f} = q[{k}], half[{k}], new[{k}]" for k, f in enumerate(fs)]
+    pars = [f"p[{k}]" for k in range(len(spec.params))]
+
+    def stage(src: str, lo: str, hi: str, dst: str, base: str, fac: str) -> list[str]:
+        mids = [f"        m_{f} = 0.5 * ({src}_{f}[{lo}] + {src}_{f}[{hi}])" for f in fs]
+        grads = [f"({src}_{f}[{hi}] - {src}_{f}[{lo}]) / dz" for f in fs]
+        call = ", ".join([f"m_{f}" for f in fs] + grads + pars)
+        outs = [
+            f"        {dst}_{f}[j] = {base.format(f=f)} + {fac} * r[{k}]" for k, f in enumerate(fs)
+        ]
+        return [*mids, f"        r = rates({call})", *outs]
+
+    return [
+        "",
+        "",
+        "@njit(cache=True)",
+        "def interior(q, half, new, dz, dt, p):",
+        '    """Richtmyer\'s half step at the midpoints and full step at the interior',
+        '    nodes, fields unrolled (richtmyer_step closes the boundary nodes)."""',
+        "    nn = q.shape[1]",
+        *rows,
+        "    for j in range(nn - 1):",
+        *stage("q", "j", "j + 1", "h", "m_{f}", "0.5 * dt"),
+        "    for j in range(1, nn - 1):",
+        *stage("h", "j - 1", "j", "n", "q_{f}[j]", "dt"),
+    ]
+
+
+BUILT_IN_HEADER = (
+    "Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this\n"
+    "file is stale."
+)
+
+
+def render(
+    spec: KernelSpec, regenerate: str = BUILT_IN_HEADER, constants: dict | None = None
+) -> str:
+    """The full text of the generated module for ``spec``; ``regenerate`` says how to
+    make it again (the header), ``constants`` are written out as module constants."""
+    args = ", ".join(spec.arguments())
+    head = [
+        f'"""Generated kernel for the {spec.name} scene -- do not edit by hand.',
+        "",
+        *regenerate.splitlines(),
+        f"Source: {spec.source or f'natmetric.scenes.{spec.name}.model.kernel_spec'}.",
+        f"Symbolic input sha256: {spec.digest()}",
+        f"Generator version: {GENERATOR_VERSION}",
+        "",
+        *spec.doc.strip().splitlines(),
+        *[f"Note: {n}" for n in spec.notes],
+        '"""',
+        "",
+        "import math",
+        "",
+        "import numpy",
+        "import numpy as np",
+        "",
+        "from natmetric.jit import njit",
+        "",
+        f"NAME = {spec.name!r}",
+        f"FIELDS = {spec.fields!r}",
+        f"PARAMS = {spec.params!r}",
+        f"INITIAL = {spec.rest_state()!r}",
+        f"SOURCE_SHA256 = {spec.digest()!r}",
+        *[f"{k} = {v!r}" for k, v in (constants or {}).items()],
+        "",
+        "",
+        "@njit(cache=True)",
+        f"def rates({args}):",
+        '    """Time derivatives of the fields at one point (compiled)."""',
+    ]
+    py = PythonCodePrinter({"fully_qualified_modules": True, "standard": "python3"})
+    npy = NumPyPrinter({"fully_qualified_modules": True})
+    lines = head + _body(spec, py)
+    nf, npar = len(spec.fields), len(spec.params)
+    call = ", ".join(
+        [f"q[{k}]" for k in range(nf)]
+        + [f"dq[{k}]" for k in range(nf)]
+        + [f"p[{k}]" for k in range(npar)]
+    )
+    lines += [
+        "",
+        "",
+        "@njit(cache=True)",
+        "def rates_into(q, dq, p, out):",
+        '    """rates() on arrays: fields q, their d/dzeta dq, parameters p; writes out."""',
+        f"    r = rates({call})",
+    ]
+    lines += [f"    out[{k}] = r[{k}]" for k in range(nf)]
+    lines += _interior(spec)
+    lines += [
+        "",
+        "",
+        "@njit(cache=True)",
+        "def wave_speed(q, p):",
+        '    """Largest |eigenvalue| of d(rates)/d(d_fields) at a node (CFL check)."""',
+    ]
+    speed = characteristic_speed(spec)
+    lines += [*_needed(spec, speed, py), f"    return {py.doprint(speed)}"]
+    lines += [
+        "",
+        "",
+        f"BUDGET = {tuple(n for n, _, _ in spec.budget)!r}",
+        f"BUDGET_KINDS = {tuple(k for _, _, k in spec.budget)!r}",
+        "",
+        "",
+        "@njit(cache=True)",
+        "def budget_into(q, p, out):",
+        '    """Energy densities at a node, in the order of BUDGET."""',
+    ]
+    if spec.budget:
+        combined = sp.Add(*[sp.Symbol(f"_b{k}") * e for k, (_, e, _) in enumerate(spec.budget)])
+        lines += _needed(
+            spec, combined.subs({sp.Symbol(f"_b{k}"): 1 for k in range(len(spec.budget))}), py
+        )
+    lines += [f"    out[{k}] = {py.doprint(e)}" for k, (_, e, _) in enumerate(spec.budget)]
+    if not spec.budget:
+        lines += ["    return"]
+    fargs = ", ".join([*spec.fields, *spec.params])
+    lines += [
+        "",
+        "",
+        f"def aux_numpy({fargs}):",
+        '    """The auxiliary quantities (e.g. Eps, nu) on numpy arrays, as a dict."""',
+    ]
+    lines += [f"    {name} = {npy.doprint(expr)}" for name, expr in spec.aux]
+    lines += ["    return {" + ", ".join(f"{n!r}: {n}" for n, _ in spec.aux) + "}"]
+    lines += [
+        "",
+        "",
+        f"def rates_numpy({args}):",
+        '    """The same on numpy arrays: the plain reference for the compiled kernel."""',
+    ]
+    lines += _body(spec, npy)
+    if spec.observables:
+        lines += [
+            "",
+            "",
+            f"def observables_numpy({fargs}):",
+            '    """The scene\'s observables on numpy arrays of the fields, as a dict."""',
+        ]
+        lines += [
+            f"    _o{k} = {npy.doprint(expr)}" for k, (_, expr) in enumerate(spec.observables)
+        ]
+        lines += ["    return {" + ", ".join(f"{n!r}: _o{k} + 0 * {spec.fields[0]}"
+                  for k, (n, _) in enumerate(spec.observables)) + "}"]  # fmt: skip
+    for name, fargs_cf, expr, doc in spec.closed_forms:
+        lines += ["", "", f"def {name}({', '.join(fargs_cf)}):", f'    """{doc}"""']
+        lines += [f"    return {py.doprint(expr)}"]
+    lines += _integrator(spec)
+    return "\n".join(lines) + "\n"

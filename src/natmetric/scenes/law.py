@@ -1,0 +1,563 @@
+"""The law of a declared scene, derived by the symbolic core and checked step by step.
+
+:func:`derive` takes a :class:`natmetric.scenes.base.Scene` and returns its
+:class:`DerivedScene`: the rates of the integrated fields in plain symbols,
+ready for :func:`kernel_spec`.  Each step is the general machinery applied to
+the declaration, and each identity it relies on is checked (exactly where
+cheap rewrites close it, otherwise at seeded 40-digit random points on the
+jets of the map; the method is recorded in ``checks``):
+
+1. the map r(xi, t) gives F = d r/d xi, g_ij (k5) and the velocity gradient
+   L = (d_t F) F^-1, with the imposed rates (``drive``) and the velocities of
+   the map functions moved by momentum; L must not depend on the unbounded
+   quantities (the imposed stretch s(t) itself, the shear X'), which are then
+   dropped;
+2. the relaxation (d7) with K from (r3), carried to the natural left tensor
+   b = F g_nat^-1 F^T, is d_t b = L b + b L^T + nu (K 1 - b) with
+   K = n_d / tr(b^-1) and Eps = tr b - n_d (e5) (each checked against the
+   generic forms of natmetric.symbolic.constitutive);
+3. a declared natural-metric family is validated against the labels
+   (det(g_nat g^-1) = 1, positive definite), its parameter rates come from
+   (d7) by :func:`natmetric.symbolic.reduction.reduce_relaxation` (any size; the
+   consistency residual vanishes with (r3)), and the chain rule through them
+   must give the left-tensor rates of step 2 (X' drops out);
+4. the state variables (components of b, or functions of b, with det b = 1
+   closing a reduced set) get their rates by the chain rule;
+5. for a column, the momentum equation (d1) with P^ij of (d6), projected on
+   the local basis, is solved for the accelerations by extracting their
+   linear coefficients; components holding the pressure fix only the pressure;
+   the result must be free of X' and of second derivatives;
+6. boundary conditions: a field value, or the free-surface condition
+   (BC.TensorP) projected on the basis, which must reduce to one field held
+   at a constant.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from natmetric.codegen.spec import KernelSpec
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes.base import FieldValue, FreeSurface, NaturalMetricFamily, Scene, left_tensor
+from natmetric.symbolic.algebra import adjugate_plain, compare, det_plain, jet_symbols, random_point
+from natmetric.symbolic.constitutive import K_r3, relaxation_rate, strain_energy
+from natmetric.symbolic.constitutive import stress as stress_d6
+from natmetric.symbolic.geometry import CARTESIAN_NAMES, LagrangianMap
+from natmetric.symbolic.momentum import free_surface_residual, momentum_residual, project_on_basis
+from natmetric.symbolic.natural_metric import NaturalMetric
+
+#: The kernel parameter carrying the schedule's factor f(t) (natmetric.numerics.schedules).
+DRIVE = "drive_factor"
+NU = sp.Symbol("nu", real=True)
+K = sp.Symbol("K", real=True)
+EPS = sp.Symbol("eps", real=True)
+
+
+class SceneDerivationError(NatmetricInputError):
+    """A declaration whose law cannot be reduced as declared (the message says why)."""
+
+
+@dataclass(frozen=True)
+class DerivedScene:
+    """The law of one scene in plain symbols (see the module docstring).
+
+    ``fields``: the integrated state variables, then the velocities; ``rates``:
+    d_t of each field, in the field symbols, their d/dzeta (``d_<name>``), the
+    symbols nu and K, the parameters and ``drive_factor``; ``b``: the left tensor
+    in the state variables; ``eps``, ``K_form``: (e5) and (r3) in them;
+    ``boundary``: (side, field, value) with side 0 at zeta = 0 and 1 at the top;
+    ``checks``: (what, how it was decided) for every identity used.
+    """
+
+    scene: Scene
+    fields: tuple[str, ...]
+    state: tuple[str, ...]
+    rates: tuple[sp.Expr, ...]
+    b: sp.Matrix
+    eps: sp.Expr
+    K_form: sp.Expr
+    nu: sp.Expr
+    reduced: bool
+    velocity_gradient: sp.Matrix
+    boundary: tuple[tuple[int, str, float], ...]
+    initial: tuple[float, ...]
+    observables: dict[str, sp.Expr]
+    checks: tuple[tuple[str, str], ...] = field(default=())
+    pressure_equations: int = 0
+
+    @property
+    def column(self) -> bool:
+        return bool(self.scene.depends_on)
+
+    def symbol(self, name: str) -> sp.Symbol:
+        """The plain symbol of a field, a parameter or an auxiliary (nu, K, eps)."""
+        return sp.Symbol(name, real=True)
+
+    def explicit_rates(self, forcing_on: bool = True) -> tuple[sp.Expr, ...]:
+        """The rates with K (r3) and nu(Eps) written out in the fields, the forcing on
+        (``drive_factor`` = 1) or off."""
+        nu = self.nu.subs(EPS, self.eps)
+        on = {K: self.K_form, NU: nu, sp.Symbol(DRIVE, real=True): int(forcing_on)}
+        return tuple(r.subs(on) for r in self.rates)
+
+
+def _require(verdict, what: str, checks: list) -> None:
+    if not verdict.equal:
+        raise SceneDerivationError(f"{what}: does not hold ({verdict.method})")
+    checks.append((what, verdict.method))
+
+
+def _independent_of(expr, atoms, what: str, checks: list, scene: str):
+    """``expr`` (scalar or matrix) with ``atoms`` set to 0, after checking numerically
+    that it does not depend on them."""
+    atoms = [a for a in atoms]
+    if not atoms:
+        return expr
+    items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    jets = jet_symbols(items + atoms)
+    plain = [sp.sympify(e).xreplace(jets) for e in items]
+    dsyms = [jets.get(a, a) for a in atoms]
+    derivs = [sp.diff(e, d) for e in plain for d in dsyms]
+    syms = sorted(
+        set().union(*(e.free_symbols for e in plain)) | set(dsyms), key=sp.default_sort_key
+    )
+    rng = random.Random(5)
+    for _ in range(3):
+        pt = random_point(syms, rng, 0.1, 0.9)
+        for dv in derivs:
+            if abs(complex(dv.evalf(30, subs=pt))) > 1e-18 * (1 + 0):
+                names = ", ".join(sp.sstr(a) for a in atoms)
+                raise SceneDerivationError(
+                    f"scene {scene}: {what} depends on {names}, which grow without bound "
+                    "(they must drop out)"
+                )
+    checks.append((f"{what} is free of {', '.join(sp.sstr(a) for a in atoms)}", "numeric"))
+    zero = {a: 0 for a in sorted(atoms, key=lambda a: -sp.count_ops(a))}
+    return expr.subs(zero)
+
+
+def _map_functions(scene: Scene, r: list[sp.Expr]):
+    funcs = set().union(*(sp.sympify(c).atoms(AppliedUndef) for c in r))
+    drive = {scene.canonical(k) if not isinstance(k, AppliedUndef) else k: v
+             for k, v in scene.drive.items()}  # fmt: skip
+    moved = dict(scene.velocities)
+    for f in funcs:
+        if f not in drive and f not in moved:
+            raise SceneDerivationError(
+                f"scene {scene.name}: the map function {f} is neither driven (drive=...) nor "
+                "moved by the momentum equation (velocities=...)"
+            )
+        if f in drive and f.args != (sy_time(),):
+            raise SceneDerivationError(
+                f"scene {scene.name}: a driven map function depends on t only, got {f}"
+            )
+        if f in moved and set(f.args) != {*scene.depends_on, sy_time()}:
+            raise SceneDerivationError(
+                f"scene {scene.name}: {f} must be a function of the field labels "
+                f"{scene.depends_on} and t"
+            )
+    if moved and not scene.depends_on:
+        raise SceneDerivationError(
+            f"scene {scene.name}: a homogeneous scene has no momentum equation to move "
+            f"{', '.join(map(str, moved))}; impose its rate with drive=..."
+        )
+    return drive, moved
+
+
+def sy_time() -> sp.Symbol:
+    from natmetric.symbolic.geometry import T
+
+    return T
+
+
+def _b_components(n: int) -> list[tuple[int, int]]:
+    return [(i, i) for i in range(n)] + [(i, j) for i in range(n) for j in range(i + 1, n)]
+
+
+def _state_variables(scene: Scene, B: sp.Matrix, checks: list):
+    """(names, b in the state-variable symbols, state-variable rates as functions of
+    B's rate matrix, reduced?)."""
+    n = scene.n_d
+    comps = _b_components(n)
+    decl = dict(scene.state.variables)
+    if not decl:
+        names = [str(B[i, j]) for i, j in comps]
+        return names, B, (lambda Bdot: [Bdot[i, j] for i, j in comps]), False
+    N = len(comps)
+    if len(decl) not in (N, N - 1):
+        raise SceneDerivationError(
+            f"scene {scene.name}: give {N} state variables (all of b) or {N - 1} (det b = 1 "
+            f"closes the last), got {len(decl)}"
+        )
+    names = list(decl)
+    forms = {k: scene.formula(v, {"b": B}, f"state variable {k}") for k, v in decl.items()}
+    svars = {k: sp.Symbol(k, real=True) for k in names}
+    inverse: dict[sp.Symbol, sp.Expr] = {}
+    for k, f in forms.items():
+        used = [B[i, j] for i, j in comps if f.has(B[i, j])]
+        if len(used) != 1 or used[0] in inverse:
+            raise SceneDerivationError(
+                f"scene {scene.name}: state variable {k} = {f} must involve exactly one "
+                "component of b not used by another"
+            )
+        sol = sp.solve(sp.Eq(f, svars[k]), used[0], dict=False)
+        if len(sol) != 1:
+            raise SceneDerivationError(
+                f"scene {scene.name}: cannot invert {k} = {f} for {used[0]} (got {sol})"
+            )
+        inverse[used[0]] = sol[0]
+        _require(compare(f.subs(used[0], sol[0]), svars[k]), f"{k} = {f} inverted", checks)
+    rest = [B[i, j] for i, j in comps if B[i, j] not in inverse]
+    reduced = bool(rest)
+    if reduced:
+        c = rest[0]
+        det = det_plain(B).subs(inverse)
+        if sp.expand(det.diff(c, 2)) != 0:
+            raise SceneDerivationError(f"scene {scene.name}: det b is not linear in {c}")
+        coeff = det.diff(c)
+        inverse[c] = sp.cancel((1 - det.subs(c, 0)) / coeff)
+        checks.append((f"{c} from det b = 1", "exact (linear coefficient)"))
+    b_of = B.xreplace(inverse)
+
+    def rates(Bdot: sp.Matrix) -> list[sp.Expr]:
+        return [
+            sp.Add(*[sp.diff(forms[k], B[i, j]) * Bdot[i, j] for i, j in comps]).xreplace(inverse)
+            for k in names
+        ]
+
+    return names, b_of, rates, reduced
+
+
+def derive(scene: Scene) -> DerivedScene:
+    """Derive the law of ``scene`` (see the module docstring); raises
+    :class:`SceneDerivationError` naming the step that does not hold."""
+    t = sy_time()
+    checks: list[tuple[str, str]] = []
+    n = scene.n_d
+    P = scene.symbols()
+    r = [scene.canonical(c) for c in scene.map]
+    geom = LagrangianMap(r, scene.labels, t)
+    drive, moved = _map_functions(scene, r)
+    f_t = sp.Symbol(DRIVE, real=True)
+
+    # 1. kinematics: L = (d_t F) F^-1 with imposed rates and velocity fields
+    zeta = scene.depends_on[0] if scene.depends_on else None
+    vel = {X: sp.Function(name)(*X.args) for X, name in moved.items()}
+    F = geom.F
+    Fdot = F.diff(t)
+    kin = {}
+    for s, rate in drive.items():
+        kin[s.diff(t)] = f_t * scene.canonical(rate)
+    for X, U in vel.items():
+        kin[X.diff(t)] = U
+        kin[X.diff(zeta, t)] = U.diff(zeta)
+        kin[X.diff(t, zeta)] = U.diff(zeta)
+    Fdot = Fdot.subs(kin)
+    F_inv = adjugate_plain(F) / geom.jacobian_det
+    L = (Fdot * F_inv).applyfunc(sp.expand)
+    unbounded = [*drive] + [X for X in moved] + [X.diff(zeta) for X in moved]
+    L = _independent_of(L, unbounded, "the velocity gradient L", checks, scene.name)
+    L = L.applyfunc(sp.cancel)
+    bad = [lab for lab in scene.labels if lab not in scene.depends_on and L.has(lab)]
+    if bad:
+        raise SceneDerivationError(f"scene {scene.name}: L depends on the labels {bad}")
+
+    # 2. (d7) carried to b, K (r3), Eps (e5)
+    B = left_tensor(n)
+    G = F_inv * B * F_inv.T  # g_nat^ij from b
+    g_inv = geom.inverse_metric
+    Gdot = relaxation_rate(G, g_inv, NU, K)
+    chain = Fdot * G * F.T + F * Gdot * F.T + F * G * Fdot.T
+    compact = L * B + B * L.T + NU * (K * sp.eye(n) - B)
+    _require(compare(chain, compact, method="numeric"), "(d7) for b = F g_nat^-1 F^T: "
+             "d_t b = L b + b L^T + nu (K 1 - b)", checks)  # fmt: skip
+    B_inv = adjugate_plain(B) / det_plain(B)
+    K_b = sp.Integer(n) / B_inv.trace()
+    gnat = F.T * adjugate_plain(B) * F / det_plain(B)
+    _require(compare(K_r3(gnat, g_inv), K_b, method="numeric"), "(r3) K = n_d / tr(b^-1)", checks)
+    eps_b = B.trace() - n
+    _require(compare(strain_energy(geom.metric, G), eps_b, method="numeric"),
+             "(e5) Eps = tr b - n_d", checks)  # fmt: skip
+
+    # 3. a declared family: validated, reduced, and its chain rule is the b form
+    if isinstance(scene.state, NaturalMetricFamily):
+        _check_family(scene, geom, F, Fdot, compact, K_b, B, checks)
+
+    # 4. state variables
+    names, b_of, var_rates, reduced = _state_variables(scene, B, checks)
+    to_state = dict(zip([B[i, j] for i, j in _b_components(n)], [b_of[i, j] for i, j in
+                        _b_components(n)], strict=True))  # fmt: skip
+    Bdot = compact.xreplace(to_state) if not scene.state.variables else compact
+    rates_state = var_rates(Bdot)
+    if not scene.state.variables:
+        rates_state = [e.xreplace(to_state) for e in rates_state]
+    eps = eps_b.xreplace(to_state)
+    if reduced:
+        K_form = sp.Integer(n) / adjugate_plain(b_of).trace()
+        _require(compare(K_form, K_b.xreplace(to_state)), "K on det b = 1", checks)
+    else:
+        K_form = K_b.xreplace(to_state)
+
+    # 5. momentum for the velocities (column scenes)
+    velocities = [moved[X] for X in moved]
+    state_f = {}
+    accel: list[sp.Expr] = []
+    pressure_eqs = 0
+    if scene.depends_on:
+        state_f = {sp.Symbol(nm, real=True): sp.Function(nm)(zeta, t) for nm in names}
+        b_f = b_of.xreplace(state_f)
+        p = sp.Function("p")(zeta, t)
+        G_f = F_inv * b_f * F_inv.T
+        Pij = stress_d6(g_inv, G_f, p, S=1)
+        body = sp.Matrix(list(scene.canonical(c) for c in scene.body_force) or [0] * n) * f_t
+        proj = project_on_basis(geom, momentum_residual(geom, Pij, body, rho=1))
+        A = {X: sp.Symbol(f"_acc_{i}", real=True) for i, X in enumerate(moved)}
+        rows = []
+        for comp in proj:
+            e = comp.subs({X.diff(t, 2): A[X] for X in moved}).doit()
+            p_atoms = [a for a in e.atoms(sp.Derivative) if a.has(p)] + [p]
+            if any(_depends(e, a) for a in p_atoms):
+                pressure_eqs += 1
+                continue
+            e = e.subs({a: 0 for a in p_atoms})
+            rows.append(e)
+        if len(rows) < len(moved):
+            raise SceneDerivationError(
+                f"scene {scene.name}: the momentum equation leaves {len(rows)} pressure-free "
+                f"component(s) for {len(moved)} velocity field(s)"
+            )
+        accs = list(A.values())
+        M = sp.Matrix([[row.diff(a) for a in accs] for row in rows[: len(accs)]])
+        rhs = sp.Matrix([-row.subs({a: 0 for a in accs}) for row in rows[: len(accs)]])
+        sol = adjugate_plain(M) * rhs / det_plain(M)
+        for k, X in enumerate(moved):
+            a = sol[k].subs(kin)
+            a = _independent_of(
+                a, _jets_of(a, moved), f"d_t {moved[X]} from (d1)", checks, scene.name
+            )
+            accel.append(sp.expand(sp.cancel(a)))
+
+    # plain symbols for the kernel
+    plain_f = {}
+    if scene.depends_on:
+        for nm in [*names, *velocities]:
+            fn = state_f.get(sp.Symbol(nm, real=True)) or sp.Function(nm)(zeta, t)
+            plain_f[fn.diff(zeta)] = sp.Symbol(f"d_{nm}", real=True)
+            plain_f[fn] = sp.Symbol(nm, real=True)
+    for X, U in vel.items():
+        plain_f[U.diff(zeta)] = sp.Symbol(f"d_{moved[X]}", real=True)
+        plain_f[U] = sp.Symbol(moved[X], real=True)
+    order = sorted(plain_f, key=lambda a: -sp.count_ops(a))
+    rates = []
+    for e in [*rates_state, *accel]:
+        for a in order:
+            e = e.subs(a, plain_f[a])
+        rates.append(e)
+    for e in rates:
+        leftover = e.atoms(sp.Derivative) | e.atoms(AppliedUndef)
+        if leftover:
+            raise SceneDerivationError(
+                f"scene {scene.name}: the rates keep {leftover} (only fields and their first "
+                "d/dzeta may remain)"
+            )
+
+    fields = (*names, *velocities)
+    boundary = _boundary(scene, geom, F_inv, b_of, state_f, moved, fields, plain_f, checks)
+    initial = _initial(scene, names, b_of, velocities)
+    obs_names = {"b": b_of, **{nm: sp.Symbol(nm, real=True) for nm in fields}}
+    observables = {k: scene.formula(v, obs_names, f"observable {k}")
+                   for k, v in scene.observables.items()}  # fmt: skip
+    nu = scene.plasticity.nu(EPS, P)
+    return DerivedScene(scene, fields, tuple(names), tuple(rates), b_of, eps, K_form, nu, reduced,
+                        L.subs(plain_f), boundary, initial, observables, tuple(checks),
+                        pressure_eqs)  # fmt: skip
+
+
+def _depends(expr: sp.Expr, atom) -> bool:
+    """Whether ``expr`` depends on ``atom`` (a derivative or function): numerically."""
+    if not expr.has(atom):
+        return False
+    jets = jet_symbols([expr, atom])
+    e = expr.xreplace(jets)
+    s = jets.get(atom, atom)
+    d = sp.diff(e, s)
+    syms = sorted(d.free_symbols | e.free_symbols, key=sp.default_sort_key)
+    rng = random.Random(9)
+    return any(abs(complex(d.evalf(30, subs=random_point(syms, rng)))) > 1e-18 for _ in range(3))
+
+
+def _check_family(scene, geom, F, Fdot, compact, K_b, B, checks) -> None:
+    """Step 3 of the module docstring for a :class:`NaturalMetricFamily`."""
+    from natmetric.symbolic.reduction import reduce_relaxation
+
+    fam = scene.state
+    params = tuple(fam.params)
+    n = scene.n_d
+    full = len(params) == n * (n + 1) // 2
+    nat = NaturalMetric.from_matrix(sp.Matrix(fam.matrix), params, f"{scene.name} family",
+                                    geometry=geom, unit_det=not full)  # fmt: skip
+    checks.append(("the family: symmetric, positive definite"
+                   + ("" if full else ", det(g_nat g^-1) = 1"), "checked"))  # fmt: skip
+    g_inv = geom.inverse_metric
+    red = reduce_relaxation(nat, g_inv, NU, K)
+    K_fam = K_r3(nat.matrix, g_inv)
+    if red.dropped is not None:
+        _require(compare(red.residual.subs(K, K_fam), 0, method="numeric"),
+                 "the unused component of (d7) holds with K from (r3)", checks)  # fmt: skip
+    rates = {p: red.rates[p].subs(K, K_fam) for p in params}
+    b_fam = F * nat.inverse * F.T
+    chain = sp.Matrix(b_fam.shape[0], b_fam.shape[1], lambda i, j: sp.Add(
+        *[b_fam[i, j].diff(p) * rates[p] for p in params]))  # fmt: skip
+    chain += Fdot * nat.inverse * F.T + F * nat.inverse * Fdot.T
+    on_b = {B[i, j]: b_fam[i, j] for i, j in _b_components(B.shape[0])}
+    target = compact.xreplace(on_b).subs(K, K_b.xreplace(on_b))
+    _require(
+        compare(chain, target, method="numeric"),
+        "the chain rule through the family's (d7) rates is the left-tensor rate",
+        checks,
+    )
+
+
+def _jets_of(expr: sp.Expr, moved) -> list:
+    """The map functions moved by momentum in ``expr`` and their derivatives."""
+    found = {d for d in expr.atoms(sp.Derivative) if d.expr in moved}
+    found |= {f for f in expr.atoms(AppliedUndef) if f in moved}
+    return sorted(found, key=sp.default_sort_key)
+
+
+def _boundary(scene, geom, F_inv, b_of, state_f, moved, fields, plain_f, checks):
+    out: list[tuple[int, str, float]] = []
+    for bc in scene.boundary:
+        side = {"bottom": 0, "top": 1}.get(bc.at)
+        if side is None:
+            raise SceneDerivationError(f"scene {scene.name}: a boundary is 'bottom' or 'top'")
+        if isinstance(bc, FieldValue):
+            if bc.field not in fields:
+                raise SceneDerivationError(
+                    f"scene {scene.name}: boundary field {bc.field!r}; fields: {', '.join(fields)}"
+                )
+            out.append((side, bc.field, float(bc.value)))
+            continue
+        if not isinstance(bc, FreeSurface):
+            raise SceneDerivationError(f"scene {scene.name}: unknown boundary condition {bc!r}")
+        zeta, t = scene.depends_on[0], sy_time()
+        H = sp.Symbol(scene.depth, real=True)
+        p = sp.Function("p")(zeta, t)
+        G_f = F_inv * b_of.xreplace(state_f) * F_inv.T
+        Pij = stress_d6(geom.inverse_metric, G_f, p, S=1)
+        surface = zeta - H if side == 1 else zeta
+        comps = project_on_basis(geom, free_surface_residual(geom, Pij, surface))
+        for comp in comps:
+            comp = sp.expand(comp)
+            if _depends(comp, p):
+                continue  # fixes the pressure at the surface
+            comp = comp.subs(p, 0)
+            x_jets = _jets_of(comp, moved)
+            comp = _independent_of(comp, x_jets, "the free-surface condition (BC.TensorP)",
+                                   checks, scene.name)  # fmt: skip
+            for a in sorted(plain_f, key=lambda a: -sp.count_ops(a)):
+                comp = comp.subs(a, plain_f[a])
+            comp = sp.cancel(comp)
+            syms = [sp.Symbol(f, real=True) for f in fields if comp.has(sp.Symbol(f, real=True))]
+            if len(syms) != 1 or sp.diff(comp, syms[0], 2) != 0:
+                raise SceneDerivationError(
+                    f"scene {scene.name}: the free-surface condition {comp} = 0 does not fix "
+                    "one field at a constant, which is what the column integrator imposes"
+                )
+            coef = sp.diff(comp, syms[0])
+            value = -comp.subs(syms[0], 0) / coef
+            if not value.is_number or coef.free_symbols:
+                raise SceneDerivationError(
+                    f"scene {scene.name}: the free-surface condition {comp} = 0 does not fix "
+                    "one field at a constant"
+                )
+            out.append((side, str(syms[0]), float(value)))
+            checks.append((f"(BC.TensorP) at the {bc.at}: {syms[0]} = {float(value)}", "derived"))
+    for side in (0, 1):
+        if scene.depends_on and sum(1 for s, _, _ in out if s == side) != 1:
+            raise SceneDerivationError(
+                f"scene {scene.name}: the column integrator needs exactly one condition at the "
+                f"{('bottom', 'top')[side]}, got {sum(1 for s, _, _ in out if s == side)}"
+            )
+    return tuple(out)
+
+
+def _initial(scene: Scene, names, b_of: sp.Matrix, velocities) -> tuple[float, ...]:
+    """Rest (b = 1, velocities 0) unless the scene says otherwise."""
+    B = left_tensor(scene.n_d)
+    rest = {}
+    decl = dict(scene.state.variables)
+    for nm in names:
+        if decl:
+            f = scene.formula(decl[nm], {"b": B}, f"state variable {nm}")
+            rest[nm] = float(f.xreplace({B[i, j]: int(i == j) for i in range(scene.n_d)
+                                         for j in range(scene.n_d)}))  # fmt: skip
+        else:
+            rest[nm] = 1.0 if nm[1] == nm[2] else 0.0
+    rest.update({v: 0.0 for v in velocities})
+    unknown = set(scene.initial) - set(rest)
+    if unknown:
+        raise SceneDerivationError(f"scene {scene.name}: initial values for unknown {unknown}")
+    rest.update({k: float(v) for k, v in scene.initial.items()})
+    return tuple(rest[k] for k in [*names, *velocities])
+
+
+def kernel_spec(derived: DerivedScene) -> KernelSpec:
+    """The kernel spec of a derived scene: K, Eps and nu(Eps) as auxiliaries.
+
+    K is printed as n_d det(b)^((n_d - 1)/n_d) / tr(adj b), the K of the
+    unimodular part of b, equal to (r3) where det b = 1 and pulling the
+    scheme's drift of det b back to 1 (for a reduced state det b = 1 exactly
+    and K = n_d / tr(adj b)); Eps = tr b - n_d; nu by the scene's law, its
+    printed branch form.
+    """
+    scene = derived.scene
+    n = scene.n_d
+    b = derived.b
+    P = scene.symbols()
+    tr_adj = adjugate_plain(b).trace()
+    tr_s, det_s = sp.Symbol("tr_adj_b", real=True), sp.Symbol("det_b", real=True)
+    aux: list[tuple[str, sp.Expr]] = [("tr_adj_b", tr_adj)]
+    if derived.reduced:
+        aux.append(("K", sp.Integer(n) / tr_s))
+    else:
+        aux.insert(0, ("det_b", det_plain(b)))
+        if n == 3:
+            aux.append(("K", 3 * sp.cbrt(det_s) ** 2 / tr_s))
+        elif n == 2:
+            aux.append(("K", 2 * sp.sqrt(det_s) / tr_s))
+        else:
+            aux.append(("K", sp.Integer(1)))
+    aux.append(("eps", b.trace() - n))
+    aux.append(("nu", scene.plasticity.code(EPS, P)))
+    params = (DRIVE, *(sym.name for sym in P.values()))
+    doc = (
+        f"The declared scene {scene.name}: d_t b = L b + b L^T + nu (K 1 - b), K (r3),\n"
+        f"Eps = tr b - {n} (e5), nu(Eps) by the scene's law"
+        + (", and the momentum equation (d1)" if derived.column else "")
+        + ";\nnondimensional (S = rho = eta_p = 1, section IV D).  Fields: "
+        + ", ".join(derived.fields)
+        + ".\n"
+        + "\n".join(f"{w}: {how}" for w, how in derived.checks)
+    )
+    init = derived.initial
+    return KernelSpec(
+        scene.name,
+        derived.fields,
+        params,
+        tuple(aux),
+        derived.rates,
+        doc,
+        initial=init,
+        observables=tuple(derived.observables.items()),
+    )
+
+
+def names_of(n_d: int) -> tuple[str, ...]:
+    """The Cartesian names of the left tensor's components, e.g. ("bxx", "bzz", "bxz")."""
+    c = CARTESIAN_NAMES[n_d]
+    return tuple(f"b{c[i]}{c[j]}" for i, j in _b_components(n_d))

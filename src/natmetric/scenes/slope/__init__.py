@@ -1,0 +1,1 @@
+"""The slope of uniform thickness (section IV of the paper) and the shaken layer."""

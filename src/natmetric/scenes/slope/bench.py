@@ -1,0 +1,208 @@
+"""`natmetric bench`: the generated kernel against its peers, all measured in one run.
+
+Every peer integrates the same slope case in yield flow (h = 2,
+rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
+(natmetric.scenes.slope.peers), so the ratios hold on a noisy, shared machine:
+
+* ``kernel``: the generated kernel through natmetric.numerics.richtmyer (as a sweep runs it,
+  without the energy budget), one core;
+* ``hand``: the same scheme written by hand in one numba loop (the speed to match);
+* ``numpy``: the scheme vectorized with numpy on the generated rates_numpy;
+* ``mol``: the method of lines with scipy's DOP853 at matched accuracy: the
+  cheapest (cells, rtol) whose error against a converged run is no larger than
+  the kernel's; its figure is the kernel's cell updates over the MOL wall time
+  (cell updates per second at equal accuracy);
+* ``pyclaw``: reported as null, with the reason: clawpack has no wheels and needs
+  gfortran, so its peer could not be built or checked here and does not exist yet;
+* ``parallel_efficiency``: a sweep on 2 worker processes against 1 (warm pools).
+
+A cell update is one node advanced by one time step.  Each timing is the best of
+``repeats`` runs.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+
+import numpy as np
+
+from natmetric.scenes.slope.flow import SlopeCase, column, integrate_column
+from natmetric.scenes.slope.peers import hand_integrate, mol_integrate, numpy_integrate
+
+#: The benchmark case: yield flow (sigma_Y < rho G_x H < S), forcing on throughout.
+CASE = dict(h=2.0, forcing=0.6, yield_=0.3)
+GOALS = {
+    "kernel_vs_hand": 0.8,  # the generated kernel within 20 % of the hand-written one
+    "kernel_vs_numpy": 3.0,
+    "kernel_vs_pyclaw": 10.0,
+    "kernel_vs_mol": 30.0,
+    "parallel_efficiency": 0.85,
+}
+
+
+def _best(fn, repeats: int) -> float:
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _grid(cells: int, t_end: float) -> tuple[SlopeCase, float, int]:
+    case = SlopeCase(**CASE, t_star=t_end, t_end=t_end, cells=cells)
+    dt = case.cfl * case.h / cells
+    n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
+    return case, case.t_end / n_steps, n_steps
+
+
+def kernel_speed(cells: int = 200, t_end: float = 50.0, repeats: int = 3) -> dict:
+    """Cell updates per second of the generated kernel, the hand-written one and numpy."""
+    case, dt, n_steps = _grid(cells, t_end)
+    col = column()
+    dz, force, y = case.h / cells, case.forcing / case.h, case.yield_
+    nodes = cells + 1
+
+    def kernel():
+        integrate_column(case, col, energy=False)
+
+    def hand():
+        hand_integrate(np.zeros((3, nodes)), dz, dt, n_steps, force, y, 2 * t_end)
+
+    np_steps = max(1, n_steps // 50)  # numpy is slow: a fiftieth of the run
+
+    def numpy_run():
+        numpy_integrate(np.zeros((3, nodes)), dz, dt, np_steps, force, y, 2 * t_end)
+
+    hand_integrate(np.zeros((3, nodes)), dz, dt, 2, force, y, 2 * t_end)  # compile
+    updates = nodes * n_steps
+    return {
+        "kernel_cell_updates_per_s": updates / _best(kernel, repeats),
+        "hand_cell_updates_per_s": updates / _best(hand, repeats),
+        "numpy_cell_updates_per_s": nodes * np_steps / _best(numpy_run, repeats),
+        "grid": {"cells": cells, "t_end": t_end, "steps": n_steps, "dt": dt},
+    }
+
+
+def _error(q: np.ndarray, ref: np.ndarray) -> float:
+    """Largest error over the nodes, relative to each field's largest value."""
+    return max(float(np.abs(q[f] - ref[f]).max() / np.abs(ref[f]).max()) for f in range(3))
+
+
+def matched_mol(
+    cells: int = 100,
+    t_end: float = 20.0,
+    ref_cells: int = 1600,
+    mol_cells: tuple[int, ...] = (50, 100, 200, 400),
+    rtols: tuple[float, ...] = (1e-3, 1e-4, 1e-6),
+) -> dict:
+    """The method of lines at the kernel's accuracy (all fields at t_end against a
+    ``ref_cells`` run of the kernel, at the coarse nodes)."""
+    col = column()
+    kcase, _, k_steps = _grid(cells, t_end)
+    ref_case, _, _ = _grid(ref_cells, t_end)
+    ref = integrate_column(ref_case, col, energy=False).snapshots[-1]
+    run = integrate_column(kcase, col, energy=False)
+    k_err = _error(run.snapshots[-1], ref[:, :: ref_cells // cells])
+    k_wall = _best(lambda: integrate_column(kcase, col, energy=False), 3)
+    tried = []
+    for n in mol_cells:
+        for rtol in rtols:
+            t0 = time.perf_counter()
+            q, nfev = mol_integrate(
+                np.zeros((3, n + 1)), kcase.h / n, t_end, kcase.forcing / kcase.h,
+                kcase.yield_, 2 * t_end, rtol,
+            )  # fmt: skip
+            wall = time.perf_counter() - t0
+            err = _error(q, ref[:, :: ref_cells // n])
+            tried.append({"cells": n, "rtol": rtol, "error": err, "seconds": wall, "nfev": nfev})
+    ok = [t for t in tried if t["error"] <= k_err]
+    best = min(ok, key=lambda t: t["seconds"]) if ok else None
+    updates = (cells + 1) * k_steps
+    return {
+        "mol_cell_updates_per_s": updates / best["seconds"] if best else None,
+        "mol_matched": best,
+        "mol_tried": tried,
+        "matched_kernel": {"cells": cells, "error": k_err, "seconds": k_wall},
+        "matched_kernel_cell_updates_per_s": updates / k_wall,
+    }
+
+
+def _pause(seconds: float) -> None:
+    time.sleep(seconds)
+
+
+def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
+    """The sweep's cases (the paper preset, quick) on 2 warm worker processes against 1:
+    T_1 / (2 T_2).  Warm: each worker has compiled the kernels (natmetric.scenes.slope.sweep.warm)
+    before the clock starts; the one-off compile time is reported beside it."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from natmetric.scenes.slope.sweep import _row, preset, warm
+
+    cases = preset("paper-quick")[:n_cases]
+    walls, start = {}, {}
+    for jobs in (1, 2):
+        t0 = time.perf_counter()
+        with ProcessPoolExecutor(max_workers=jobs, initializer=warm) as pool:
+            list(pool.map(_pause, [0.3] * jobs))  # every worker has run its initializer
+            start[jobs] = time.perf_counter() - t0
+            walls[jobs] = _best(lambda p=pool: list(p.map(_row, cases)), repeats)
+    return {
+        "parallel_efficiency": walls[1] / (2 * walls[2]),
+        "parallel": {
+            "cases": len(cases),
+            "seconds_1_core": walls[1],
+            "seconds_2_cores": walls[2],
+            "worker_start_and_compile_seconds": start[2],
+        },
+    }
+
+
+def pyclaw_speed() -> dict:
+    """PyClaw's figure: always null for now, with why (see the module docstring)."""
+    try:
+        import clawpack.pyclaw  # noqa: F401
+    except ImportError:
+        return {"pyclaw_cell_updates_per_s": None, "pyclaw": "clawpack not installed"}
+    return {
+        "pyclaw_cell_updates_per_s": None,
+        "pyclaw": "clawpack is installed, but natmetric has no PyClaw peer yet",
+    }
+
+
+def run(quick: bool = False) -> dict:
+    """Every peer, in one process; the ratios against the generated kernel and the goals."""
+    out: dict = {"cpu_count": os.cpu_count()}
+    if quick:
+        out.update(kernel_speed(cells=50, t_end=5.0, repeats=1))
+        out.update(matched_mol(cells=25, t_end=2.0, ref_cells=200, mol_cells=(25, 50),
+                               rtols=(1e-3,)))  # fmt: skip
+        out.update(parallel_efficiency(n_cases=4))
+    else:
+        out.update(kernel_speed())
+        out.update(matched_mol())
+        out.update(parallel_efficiency())
+    out.update(pyclaw_speed())
+    k = out["kernel_cell_updates_per_s"]
+    ratios = {
+        "kernel_vs_hand": k / out["hand_cell_updates_per_s"],
+        "kernel_vs_numpy": k / out["numpy_cell_updates_per_s"],
+        "kernel_vs_mol": (
+            out["matched_kernel_cell_updates_per_s"] / out["mol_cell_updates_per_s"]
+            if out["mol_cell_updates_per_s"]
+            else None
+        ),
+        "kernel_vs_pyclaw": (
+            k / out["pyclaw_cell_updates_per_s"] if out["pyclaw_cell_updates_per_s"] else None
+        ),
+        "parallel_efficiency": out["parallel_efficiency"],
+    }
+    out["ratios"] = ratios
+    out["goals_met"] = {
+        name: (None if ratios[name] is None else bool(ratios[name] >= goal))
+        for name, goal in GOALS.items()
+    }
+    return out

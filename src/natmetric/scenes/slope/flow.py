@@ -1,0 +1,560 @@
+"""The slope flow of section IV: cases, the integration, and the paper's observables.
+
+A :class:`SlopeCase` is the paper's nondimensional triple (h = H/l0,
+forcing = rho G_x H / S, yield_ = sigma_Y / S) with the forcing time T* and
+the end time (in tau0 = eta_p/S), plus the resolution.  :func:`run_slope`
+integrates the generated kernel (natmetric.generated.slope_kernel) with the
+Richtmyer scheme of natmetric.numerics.richtmyer from (alpha, sigma~, U) = (0, 0, 0), the
+forcing on for 0 < t < T* and off after, and returns the observables the paper
+reports (section IV E).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from functools import cache
+
+import numpy as np
+
+from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import CFL_LIMIT, OK, STATUS, ColumnProblem, ColumnRecord
+from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
+
+MIN_CELLS = 8
+#: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
+STEADY_TOLERANCE = 0.02
+#: A field beyond this magnitude is reported as runaway, not integrated further.
+RUNAWAY_LIMIT = 1e6
+SAMPLE_INTERVAL = 0.05  # tau0 between samples of max alpha
+#: The observables of `natmetric slope --json` (besides "case" and "energy").
+SUMMARY_FIELDS = (
+    "status",
+    "regime",
+    "alpha_max_forced",
+    "forced_steady",
+    "alpha_wall_forced",
+    "wall_steady",
+    "flow_steady",
+    "alpha_max_residual",
+    "residual_steady",
+    "yield_height",
+    "yield_height_steady",
+    "alpha_max_steady",
+    "cells",
+    "dt",
+    "steps",
+    "settled_at",
+    "frozen_at",
+    "wall_seconds",
+)
+
+
+@dataclass(frozen=True)
+class SlopeCase:
+    """One slope-flow case in the units of section IV D."""
+
+    h: float
+    forcing: float
+    yield_: float
+    t_star: float = 100.0
+    t_end: float = 200.0
+    #: None: chosen from ``accuracy`` (natmetric.scenes.slope.accuracy.cells_for)
+    cells: int | None = None
+    cfl: float = DEFAULT_CFL
+    #: 0: the tilted slope (steady gravity, section IV).  > 0: the layer shaken
+    #: horizontally as in Nakahara and Matsuo, body force rho A omega^2 sin(omega t)
+    #: for t < T*; then ``forcing`` is the amplitude rho A omega^2 H / S and omega
+    #: is in 1/tau0.
+    omega: float = 0.0
+    #: target relative error of the observables when ``cells`` is not given (None:
+    #: natmetric.scenes.slope.accuracy.DEFAULT_ACCURACY)
+    accuracy: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.accuracy is not None:
+            if self.cells is not None:
+                raise NatmetricInputError("give --cells or --accuracy, not both")
+            check_accuracy(self.accuracy)
+        if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
+            tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
+            x = self.forcing / self.yield_ if self.yield_ else None
+            object.__setattr__(self, "cells", cells_for(max(self.h, 0.0), tol, x))
+        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
+            v = getattr(self, name)
+            if not isinstance(v, int | float) or not math.isfinite(v):
+                raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
+        if self.h <= 0:
+            raise NatmetricInputError(f"--h (H/l0) must be > 0, got {self.h}")
+        if self.forcing < 0:
+            raise NatmetricInputError(f"--forcing (rho G_x H/S) must be >= 0, got {self.forcing}")
+        if not 0 <= self.yield_ < 1:
+            raise NatmetricInputError(
+                f"--yield (sigma_Y/S) must be in [0, 1) (the model assumes sigma_Y < S), "
+                f"got {self.yield_}"
+            )
+        if self.t_star < 0:
+            raise NatmetricInputError(f"--t-star must be >= 0, got {self.t_star}")
+        if self.t_end <= 0 or self.t_star > self.t_end:
+            raise NatmetricInputError(
+                f"--t-end must be > 0 and >= --t-star, got t-star={self.t_star}, t-end={self.t_end}"
+            )
+        if not isinstance(self.cells, int) or self.cells < MIN_CELLS:
+            raise NatmetricInputError(
+                f"--cells must be an integer >= {MIN_CELLS} (the boundary closure needs three "
+                f"nodes per side), got {self.cells!r}"
+            )
+        if self.omega < 0:
+            raise NatmetricInputError(f"--omega must be >= 0 (0: steady slope), got {self.omega}")
+        if not 0 < self.cfl <= CFL_LIMIT:
+            raise NatmetricInputError(
+                f"--cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}"
+            )
+
+    @classmethod
+    def from_dimensional(
+        cls,
+        H: float,
+        S: float,
+        rho: float,
+        eta_p: float,
+        sigma_Y: float,
+        G_x: float,
+        T_star: float,
+        T_end: float,
+        **kw,
+    ) -> SlopeCase:
+        """Convert consistent dimensional units: tau0 = eta_p/S, l0 = eta_p/sqrt(rho S)."""
+        for name, v in (("H", H), ("S", S), ("rho", rho), ("eta_p", eta_p)):
+            if not (math.isfinite(v) and v > 0):
+                raise NatmetricInputError(f"{name} must be a finite positive number, got {v}")
+        tau0 = eta_p / S
+        l0 = eta_p / math.sqrt(rho * S)
+        return cls(
+            h=H / l0,
+            forcing=rho * G_x * H / S,
+            yield_=sigma_Y / S,
+            t_star=T_star / tau0,
+            t_end=T_end / tau0,
+            **kw,
+        )
+
+
+def _flag(name: str) -> str:
+    return "--" + name.rstrip("_").replace("_", "-")
+
+
+@dataclass(frozen=True)
+class Column:
+    """A generated column kernel (the 2-D or the 3-D slope) with its forcing schedule and
+    boundary fields: U = 0 at the wall (BC1) and the shear stress zero at the free
+    surface (BC2).  The module's ``integrate_column`` is compiled once and cached on
+    disk by numba, so a new process only loads it."""
+
+    kernel: object  # the generated module
+    schedule: int  # index into the module's SCHEDULES
+    kinds: np.ndarray
+    wall_field: int
+    surface_field: int
+
+
+@cache
+def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "sigma") -> Column:
+    """The generated ``module`` for a forcing schedule ("step": on until T*; "sine":
+    sin(omega t) until T*), its integrator compiled (or loaded from numba's cache)
+    here once; ``shear`` names the field that vanishes at the free surface."""
+    import importlib
+
+    k = importlib.import_module(f"natmetric.generated.{module}")
+    kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
+    col = Column(k, k.SCHEDULES.index(schedule), kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
+    # a tiny run compiles everything, so that wall_seconds measures integration only
+    nf = len(k.FIELDS)
+    _call(
+        col,
+        np.tile(np.array(k.INITIAL)[:, None], (1, 9)),
+        (0.1, 0.05, np.zeros(2), np.zeros(2), np.array([0.05, 1.0])),
+        (0, 2),
+        ColumnRecord(
+            1,
+            0,
+            np.zeros((2, 3)),
+            np.zeros(0, dtype=np.int64),
+            np.zeros((0, nf, 9)),
+            kinds,
+            np.zeros(len(kinds)),
+        ),
+    )
+    return col
+
+
+def _call(col: Column, q, fixed: tuple, window: tuple[int, int], rec: ColumnRecord):
+    """Steps n0 .. n0 + n_steps (``window``) with the slope's boundary conditions (see
+    :class:`Column`); ``fixed`` = (dz, dt, p_on, p_off, sched).  Returns (status, done)."""
+    dz, dt, p_on, p_off, sched = fixed
+    problem = ColumnProblem(
+        dz, dt, p_on, p_off, col.schedule, sched, col.wall_field, 0.0, col.surface_field, 0.0,
+        RUNAWAY_LIMIT,
+    )  # fmt: skip
+    return col.kernel.integrate_column(q, problem, window[0], window[1], rec)
+
+
+@dataclass
+class SlopeResult:
+    """Observables of one run (section IV E); every number is finite or None."""
+
+    case: SlopeCase
+    status: str
+    regime: str
+    alpha_max_forced: float | None
+    forced_spread: float | None
+    forced_steady: bool
+    #: alpha at the wall over the same window: the maximum of the *flowing* solution
+    #: (z3) is at the wall, while the spatial maximum can sit in a band above zeta_Y
+    #: that yielded during the start-up transient and froze (section IV A)
+    alpha_wall_forced: float | None
+    #: the paper's steadiness criterion applied to the wall series: near yield the
+    #: relaxation time at the wall diverges and the spatial maximum (a frozen band)
+    #: looks steady while the wall still approaches (z3)
+    wall_steady: bool
+    #: the same criterion on the surface velocity U(H): the flow itself is steady
+    flow_steady: bool
+    alpha_max_residual: float | None
+    residual_steady: bool
+    yield_height: float | None
+    yield_height_steady: float | None
+    alpha_max_steady: float | None
+    cells: int
+    dt: float
+    steps: int
+    wall_seconds: float
+    #: early stopping (``settle=True``): when the forced flow was found steady (the run
+    #: jumped to the switch-off) and when the untouched layer was found never to yield
+    #: (the run stopped); None: not cut short
+    settled_at: float | None
+    frozen_at: float | None
+    times: np.ndarray = field(repr=False)
+    alpha_max: np.ndarray = field(repr=False)
+    zeta: np.ndarray = field(repr=False)
+    snapshot_times: np.ndarray = field(repr=False)
+    snapshots: np.ndarray = field(repr=False)  # [k, field, node]
+    #: per unit streamwise length, units S l0^2: work by gravity, dissipated by the
+    #: relaxation (both integrated to t_end), kinetic and elastic at t_end, and
+    #: work - dissipation - kinetic - elastic (zero for an exact integration)
+    energy: dict = field(default_factory=dict)
+
+    def summary(self) -> dict:
+        """The JSON fields of `natmetric slope --json`."""
+        return summarize(self, SUMMARY_FIELDS)
+
+
+def summarize(result, fields: tuple[str, ...]) -> dict:
+    """A run's JSON object: its case, ``fields`` and energy budget, non-finite as None."""
+    out = {"case": {k.rstrip("_"): v for k, v in asdict(result.case).items()}}
+    out.update({k: _finite(getattr(result, k)) for k in fields})
+    out["energy"] = {k: _finite(v) for k, v in result.energy.items()}
+    return out
+
+
+def _finite(v):
+    if isinstance(v, float | np.floating):
+        return float(v) if math.isfinite(v) else None
+    if isinstance(v, np.bool_):
+        return bool(v)
+    return v
+
+
+def regime_of(forcing: float, yield_: float) -> str:
+    """The paper's regimes by rho G_x H against sigma_Y and S (section IV E)."""
+    if forcing >= 1:
+        return "runaway"
+    if forcing < yield_ / 2 or forcing == 0:
+        return "elastic"
+    if forcing <= yield_:
+        return "unsteady"
+    return "steady-yield"
+
+
+def steady_prediction(case: SlopeCase) -> tuple[float | None, float | None]:
+    """(zeta_Y, max alpha) of the analytic steady solution (z2)-(z4); None below yield."""
+    if not case.yield_ < case.forcing < 1:
+        return None, None
+    from natmetric.generated import slope_kernel as k
+
+    zeta_Y = k.zeta_yield(case.h, case.forcing, case.yield_)
+    return max(0.0, zeta_Y), k.alpha_max_steady(case.forcing)
+
+
+def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
+    sel = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
+    if not sel.any():
+        return None, None, False
+    w = v[sel]
+    mean, spread = float(w.mean()), float(w.max() - w.min())
+    return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
+
+
+#: Early stopping (``settle=True``, the sweep's default), checked every SETTLE_CHUNK
+#: tau0 over the last settle window (SETTLE_WINDOW tau0 or SETTLE_PERIODS periods 4H of
+#: the layer's elastic waves, whichever is longer):
+#:
+#: * steady flow: during the forcing, once the max of alpha, alpha at the wall and
+#:   U(H) each vary by at most SETTLE_TOLERANCE of their mean, the run jumps to the
+#:   switch-off (over the paper sweep, against full runs: steady alpha within 1.3e-4,
+#:   residual alpha within 7e-4);
+#: * an untouched layer: alpha = 0 everywhere keeps the layer homogeneous, and its
+#:   linear waves are periodic with period 4H.  Under the step forcing, alpha still 0
+#:   after the window (past the start-up overshoot at t = 2H, the largest stress the
+#:   waves reach) stays 0 for good; after the switch-off, free waves that did not
+#:   yield over the window never will.  The run stops.
+#:
+#: A layer with a frozen alpha != 0 is not homogeneous: its waves are not periodic and
+#: yield again after quiet spells of 27 to over 40 tau0 (measured), so such runs go on
+#: to t_end.
+SETTLE_TOLERANCE = 1e-4
+SETTLE_WINDOW = 20.0
+SETTLE_PERIODS = 2.0
+SETTLE_CHUNK = 5.0
+
+
+def settle_window(case: SlopeCase) -> float:
+    """The window (tau0) over which a run must be settled before it is cut short."""
+    return max(SETTLE_WINDOW, SETTLE_PERIODS * 4.0 * case.h)
+
+
+@dataclass
+class ColumnRun:
+    """The raw output of one column integration (shared by the 2-D and 3-D slopes)."""
+
+    status: int
+    steps: int
+    dt: float
+    dz: float
+    p_on: np.ndarray
+    times: np.ndarray  # sample times (finite samples only)
+    history: np.ndarray  # [row, sample]: max of field 0, field 0 at the wall, fields at the top
+    snapshot_times: np.ndarray
+    snapshots: np.ndarray  # [k, field, node]
+    budget: np.ndarray
+    wall_seconds: float
+    #: early stopping: the time the forced flow was found steady (the run then jumped
+    #: to the switch-off) and the time alpha was found frozen after it (the run stopped)
+    settled_at: float | None = None
+    frozen_at: float | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status == OK
+
+    def energy(self, names: tuple[str, ...]) -> dict:
+        """The budget by name (the kernel's BUDGET) with work - dissipation - kinetic -
+        elastic as "balance_residual"; empty for a failed run or one without budget."""
+        if not self.ok or not self.budget.size:
+            return {}
+        energy = dict(zip(names, (float(b) for b in self.budget), strict=True))
+        stored = energy["kinetic"] + energy["elastic"]
+        energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
+        return energy
+
+
+def _settled(times, rows, t_now: float, window: float, tol: float) -> bool:
+    """Every row of ``rows`` varies by at most ``tol`` of its mean over [t_now - window, t_now]."""
+    sel = times >= t_now - window - 1e-9
+    if times.size == 0 or times[0] > t_now - window + 1e-9:
+        return False  # the window is not covered yet
+    for v in rows:
+        w = v[sel]
+        if w.max() - w.min() > tol * abs(w.mean()):
+            return False
+    return True
+
+
+def integrate_column(
+    case: SlopeCase,
+    col: Column,
+    snapshot_times=(),
+    settle: bool = False,
+    energy: bool = True,
+) -> ColumnRun:
+    """Integrate one case from rest on the case's grid; snapshots at ``snapshot_times``,
+    3T*/4 and t_end.  The step: CFL number times dz (the wave speed is 1 at rest).
+
+    ``settle``: stop early once the observables have settled (see SETTLE_TOLERANCE);
+    snapshots in the part skipped are the settled state.  ``energy``: integrate the
+    energy budget (over the steps actually taken)."""
+    n = case.cells
+    dz = case.h / n
+    dt = case.cfl * dz
+    n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
+    dt = case.t_end / n_steps
+    n_off = round(case.t_star / dt)  # the switch-off on the time grid
+    sched = np.array([n_off * dt, case.omega])
+    sample_every = max(1, round(SAMPLE_INTERVAL / dt))
+    wanted = sorted({*snapshot_times, 0.75 * case.t_star, case.t_end})
+    snap_steps = np.array([min(n_steps, round(t / dt)) for t in wanted], dtype=np.int64)
+    nf = len(col.kernel.FIELDS)
+    snaps = np.full((len(wanted), nf, n + 1), np.nan)
+    history = np.full((2 + nf, n_steps // sample_every + 1), np.nan)
+    times = np.arange(history.shape[1]) * sample_every * dt
+    q = np.tile(np.array(col.kernel.INITIAL, dtype=float)[:, None], (1, n + 1))
+    p_on = np.array([case.forcing / case.h, case.yield_])  # body force = (rho G_x H/S)/h
+    p_off = np.array([0.0, case.yield_])
+    budget = np.zeros(len(col.kinds) if energy else 0)
+    fixed = (dz, dt, p_on, p_off, sched)
+    rec = ColumnRecord(sample_every, 0, history, snap_steps, snaps, col.kinds[: len(budget)],
+                       budget)  # fmt: skip
+    t0 = time.perf_counter()
+    if not settle:
+        status, done = _call(col, q, fixed, (0, n_steps), rec)
+        settled_at = frozen_at = None
+    else:
+        status, done, settled_at, frozen_at = _settling(case, col, q, fixed, (n_steps, n_off),
+                                                        rec, times)  # fmt: skip
+    wall = time.perf_counter() - t0
+    valid = np.isfinite(history[0])
+    return ColumnRun(
+        status,
+        int(done),
+        dt,
+        dz,
+        p_on,
+        times[valid],
+        history[:, valid],
+        np.array(wanted),
+        snaps,
+        budget,
+        wall,
+        settled_at,
+        frozen_at,
+    )
+
+
+def _settling(case, col, q, fixed, steps, rec, times):
+    """The chunked integration behind ``integrate_column(settle=True)``; ``steps`` =
+    (n_steps, n_off)."""
+    dt = fixed[1]
+    n_steps, n_off = steps
+    sample_every, history, snap_steps, snaps = (
+        rec.sample_every, rec.history, rec.snap_steps, rec.snaps
+    )  # fmt: skip
+    window = settle_window(case)
+    chunk = sample_every * max(1, round(SETTLE_CHUNK / (sample_every * dt)))
+    u_row = 2 + col.wall_field
+    n, done, settled_at, frozen_at = 0, 0, None, None
+    status, yielded = OK, False
+    while n < n_steps:
+        end = min(n_steps, n + chunk, n_off if n < n_off else n_steps)
+        status, k = _call(col, q, fixed, (n, end - n), rec)
+        done += k
+        n = end
+        if status != OK:
+            break
+        t_now = n * dt
+        first = max(0, math.floor((t_now - window) / (sample_every * dt)) - 1)
+        sel = slice(first, n // sample_every + 1)  # the samples of the last window
+        t, hist = times[sel], history[:, sel]
+        keep = np.isfinite(hist[0])
+        t, hist = t[keep], hist[:, keep]
+        untouched = not (q[0].any() or hist[0].any() or hist[1].any())
+        yielded = yielded or not untouched
+        covered = t.size > 0 and t[0] <= t_now - window + 1e-9
+        if (
+            covered
+            and untouched
+            and ((n < n_off and not yielded and case.omega == 0) or n - n_off >= window / dt - 1e-9)
+        ):
+            frozen_at = t_now
+            snaps[snap_steps > n] = q
+            break
+        if (
+            n < n_off
+            and settled_at is None
+            and _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE)
+        ):
+            settled_at = t_now
+            skipped = (snap_steps > n) & (snap_steps <= n_off)
+            snaps[skipped] = q
+            n = n_off
+    return status, done, settled_at, frozen_at
+
+
+def run_slope(
+    case: SlopeCase,
+    snapshot_times: tuple[float, ...] = (),
+    settle: bool = False,
+    energy: bool = True,
+) -> SlopeResult:
+    """Integrate one case and compute its observables.
+
+    ``settle``: stop early once settled (see :func:`integrate_column`); then the
+    forced observables are taken over the settle window before the jump (instead of
+    T*/2 .. 3T*/4) and the residual ones over the window before the stop."""
+    shaken = case.omega > 0
+    col = column("sine" if shaken else "step")
+    k = col.kernel
+    run = integrate_column(case, col, snapshot_times, settle=settle, energy=energy)
+    n, dt, t_window = case.cells, run.dt, 0.75 * case.t_star
+    snaps, p_on = run.snapshots, run.p_on
+    wanted = list(run.snapshot_times)
+    ok = run.ok
+    # rows: max of alpha over zeta, alpha at the wall, then (alpha, sigma~, U) at the surface
+    times, amax, awall = run.times, run.history[0], run.history[1]
+    u_top = run.history[2 + col.wall_field]
+    f0, f1 = 0.5 * case.t_star, t_window
+    cut = run.settled_at if run.settled_at is not None else run.frozen_at
+    if cut is not None and cut < t_window:  # stopped early: the window before the cut
+        f0, f1 = cut - settle_window(case), cut
+    forced = _window_stats(times, amax, f0, f1)
+    forced_wall = _window_stats(times, awall, f0, f1)
+    forced_u = _window_stats(times, u_top, f0, f1)
+    r0, r1 = case.t_end - 0.25 * (case.t_end - case.t_star), case.t_end
+    if run.frozen_at is not None:
+        r0, r1 = run.frozen_at - settle_window(case), run.frozen_at
+    resid = _window_stats(times, amax, r0, r1)
+    zeta = np.linspace(0.0, case.h, n + 1)
+    y_height = None
+    k_w = wanted.index(t_window)
+    if ok and np.isfinite(snaps[k_w]).all():
+        a, s, u = snaps[k_w]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nu = k.aux_numpy(a, s, u, p_on[0], p_on[1])["nu"]
+        frozen = np.nonzero(nu == 0)[0]
+        if (nu > 0).any() and frozen.size:
+            y_height = float(zeta[frozen[0]])
+    energy = run.energy(k.BUDGET)
+    zY, amax_steady = steady_prediction(case) if not shaken else (None, None)
+    if not ok:
+        regime = "runaway"
+    elif shaken:  # no steady state to classify by: say whether the layer ever yielded
+        regime = "elastic" if not (amax > 0).any() else "yielded"
+    else:
+        regime = regime_of(case.forcing, case.yield_)
+    return SlopeResult(
+        case=case,
+        status=STATUS[run.status],
+        regime=regime,
+        alpha_max_forced=forced[0] if ok else None,
+        forced_spread=forced[1] if ok else None,
+        forced_steady=forced[2] and ok,
+        alpha_wall_forced=forced_wall[0] if ok else None,
+        wall_steady=forced_wall[2] and ok,
+        flow_steady=forced_u[2] and ok,
+        alpha_max_residual=float(amax[-1]) if ok and amax.size else None,
+        residual_steady=resid[2] and ok,
+        yield_height=y_height,
+        yield_height_steady=zY,
+        alpha_max_steady=amax_steady,
+        cells=n,
+        dt=dt,
+        steps=run.steps,
+        wall_seconds=run.wall_seconds,
+        settled_at=run.settled_at,
+        frozen_at=run.frozen_at,
+        times=times,
+        alpha_max=amax,
+        zeta=zeta,
+        snapshot_times=np.array(wanted),
+        snapshots=snaps,
+        energy=energy,
+    )

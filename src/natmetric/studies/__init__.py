@@ -1,0 +1,1 @@
+"""Studies over scenes: generic runs of a declared scene, figure helpers."""

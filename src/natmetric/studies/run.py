@@ -1,0 +1,278 @@
+"""Integrating a declared scene: the generic case, run and result.
+
+:func:`run` builds (or loads) the scene's generated module and integrates it
+from its initial state: RK4 for a homogeneous scene, Richtmyer's scheme on a
+column of ``cells`` cells for a column scene, with the forcing switched by the
+scene's schedule.  The result says how the run ended (``status``) and what
+regime it found:
+
+* ``blow-up``: a field passed RUNAWAY_LIMIT or stopped being finite (the time
+  is ``blow_up_at``), or the state grew without bound: over the second half
+  of the run its largest magnitude rose at every sample and by more than
+  GROWTH_FACTOR (``blow_up_at`` is then when that growth was detected);
+* ``steady``: over the last STEADY_FRACTION of the run every field changed by
+  at most STEADY_TOLERANCE of its magnitude (at least 1);
+* ``unsteady``: neither.
+
+Observables are evaluated by the generated ``observables_numpy``.  A
+homogeneous run reports each at t_end; a column run reports, for each
+observable o, ``o_wall_end`` and ``o_max_end`` (at zeta = 0 and the maximum
+over zeta, at t_end) and, for a scene switched off at a time t*, the paper's
+windows: ``o_wall_forced``, ``o_max_forced`` (means over t*/2 .. 3t*/4) and
+``o_wall_residual``, ``o_max_residual`` (at t_end).  No value is ever NaN: a
+failed run reports None.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import (
+    CFL_LIMIT,
+    OK,
+    RUNAWAY,
+    STATUS,
+    ColumnProblem,
+    ColumnRecord,
+    OdeProblem,
+)
+from natmetric.scenes.base import Scene
+
+RUNAWAY_LIMIT = 1e6
+GROWTH_FACTOR = 10.0
+STEADY_FRACTION = 0.1
+STEADY_TOLERANCE = 1e-6
+SAMPLE_INTERVAL = 0.05  # tau0 between samples
+#: RK4 step of homogeneous scenes (tau0)
+ODE_DT = 0.005
+#: cells of a column when not given: natmetric's default grid for the slope outside
+#: its unsteady regime (natmetric.scenes.slope.accuracy at the default accuracy)
+DEFAULT_CELLS = 45
+DEFAULT_CFL = 0.95
+MIN_CELLS = 8
+
+
+@dataclass
+class SceneRun:
+    """One run of a declared scene; ``summary()`` is its JSON object."""
+
+    scene: str
+    params: dict[str, float]
+    status: str
+    regime: str
+    t_end: float
+    dt: float
+    steps: int
+    blow_up_at: float | None
+    observables: dict[str, float | None]
+    wall_seconds: float
+    cells: int | None = None
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+    #: [sample, field] (homogeneous) or [sample, field, node] (column)
+    samples: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+    fields: tuple[str, ...] = ()
+
+    def summary(self) -> dict:
+        out = {
+            "scene": self.scene,
+            "params": self.params,
+            "status": self.status,
+            "regime": self.regime,
+            "blow_up_at": self.blow_up_at,
+            "t_end": self.t_end,
+            "dt": self.dt,
+            "steps": self.steps,
+            "cells": self.cells,
+        }
+        out.update({k: _finite(v) for k, v in self.observables.items()})
+        out["wall_seconds"] = self.wall_seconds
+        return out
+
+
+def _finite(v):
+    if v is None:
+        return None
+    v = float(v)
+    return v if math.isfinite(v) else None
+
+
+def _regime(status: int, times: np.ndarray, mags: np.ndarray, rows: np.ndarray):
+    """(regime, time) from the sampled largest magnitude and the sampled fields."""
+    if status != OK:
+        return "blow-up", float(times[-1]) if times.size else 0.0
+    half = mags[mags.size // 2 :]
+    if half.size >= 3 and np.all(np.diff(half) > 0) and half[-1] > GROWTH_FACTOR * half[0]:
+        t_half = times[mags.size // 2 :]
+        k = int(np.argmax(half > GROWTH_FACTOR * half[0]))
+        return "blow-up", float(t_half[k])
+    n = max(2, int(STEADY_FRACTION * rows.shape[0]))
+    last = rows[-n:]
+    scale = np.maximum(1.0, np.abs(last).max(axis=0))
+    steady = np.all((last.max(axis=0) - last.min(axis=0)) <= STEADY_TOLERANCE * scale)
+    return ("steady" if steady else "unsteady"), None
+
+
+def run(
+    scene: Scene,
+    params: dict[str, float] | None = None,
+    t_end: float | None = None,
+    cells: int | None = None,
+    cfl: float = DEFAULT_CFL,
+    spec_text: str = "",
+) -> SceneRun:
+    """Integrate ``scene`` with ``params`` (defaults from the declaration) to ``t_end``
+    (default: the scene's parameter ``t_end``); ``cells`` and ``cfl`` for columns."""
+    from natmetric.codegen.build import build
+
+    vals = scene.values(params)
+    if t_end is None:
+        if "t_end" not in vals:
+            raise NatmetricInputError(f"scene {scene.name}: give t_end (the scene has no t_end)")
+        t_end = vals["t_end"]
+    if not (isinstance(t_end, int | float) and math.isfinite(t_end) and 0 < t_end <= 1e6):
+        raise NatmetricInputError(f"t_end (tau0) must be in (0, 1e6], got {t_end!r}")
+    k = build(scene, spec_text)
+    p_vals = [vals[n] for n in scene.params]  # the kernel's order after drive_factor
+    p_on = np.array([1.0, *p_vals])
+    p_off = np.array([0.0, *p_vals])
+    if k.COLUMN:
+        return _run_column(scene, k, vals, (p_on, p_off), float(t_end), (cells, cfl))
+    if cells is not None:
+        raise NatmetricInputError(f"scene {scene.name} is homogeneous: it has no cells")
+    return _run_ode(scene, k, vals, (p_on, p_off), float(t_end))
+
+
+def _schedule(scene: Scene, k, vals: dict, dt: float):
+    sch = scene.schedule
+    kind = {"always": "step", "step": "step", "sine": "sine"}[sch.kind]
+    off = vals[sch.off] if sch.off else math.inf
+    if sch.kind == "always":
+        off = math.inf
+    t_off = round(off / dt) * dt if math.isfinite(off) else math.inf  # on the time grid
+    omega = vals[sch.omega] if sch.omega else 0.0
+    return k.SCHEDULES.index(kind), np.array([t_off, omega]), off
+
+
+def _run_ode(scene: Scene, k, vals: dict, p: tuple, t_end: float) -> SceneRun:
+    n_steps = max(1, math.ceil(t_end / ODE_DT - 1e-9))
+    dt = t_end / n_steps
+    every = max(1, round(SAMPLE_INTERVAL / dt))
+    kind, sched, _ = _schedule(scene, k, vals, dt)
+    q = np.array(k.INITIAL, dtype=float)
+    history = np.full((len(k.FIELDS), n_steps // every + 1), np.nan)
+    warm = OdeProblem(dt, p[0], p[1], kind, sched, every, RUNAWAY_LIMIT)
+    k.integrate_ode(q.copy(), warm, 1, np.zeros((len(k.FIELDS), 2)))  # compile or load
+    t0 = time.perf_counter()
+    status, done = k.integrate_ode(
+        q, OdeProblem(dt, p[0], p[1], kind, sched, every, RUNAWAY_LIMIT), n_steps, history
+    )
+    wall = time.perf_counter() - t0
+    ok = history[:, np.isfinite(history).all(axis=0)]
+    times = np.arange(ok.shape[1]) * every * dt
+    mags = np.abs(ok).max(axis=0) if ok.size else np.zeros(0)
+    regime, at = _regime(status, times, mags, ok.T)
+    if status != OK:
+        at = done * dt
+    obs: dict[str, float | None] = {n: None for n in k.OBSERVABLES}
+    if status == OK and k.OBSERVABLES:
+        out = k.observables_numpy(*q, *p[0])
+        obs = {n: float(np.asarray(v)) for n, v in out.items()}
+    return SceneRun(scene.name, vals, STATUS[status], regime, t_end, dt, int(done), at, obs, wall,
+                    None, times, ok.T, tuple(k.FIELDS))  # fmt: skip
+
+
+def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple) -> SceneRun:
+    cells, cfl = grid
+    cells = DEFAULT_CELLS if cells is None else cells
+    if isinstance(cells, bool) or not isinstance(cells, int) or not MIN_CELLS <= cells <= 100_000:
+        raise NatmetricInputError(
+            f"cells must be an integer in [{MIN_CELLS}, 100000], got {cells!r}"
+        )
+    if not (isinstance(cfl, int | float) and 0 < cfl <= CFL_LIMIT):
+        raise NatmetricInputError(f"cfl must be in (0, {CFL_LIMIT}], got {cfl!r}")
+    h = vals[scene.depth]
+    if not h > 0:
+        raise NatmetricInputError(f"{scene.depth} (the column height) must be > 0, got {h}")
+    nf = len(k.FIELDS)
+    q = np.tile(np.array(k.INITIAL, dtype=float)[:, None], (1, cells + 1))
+    c0 = max(k.wave_speed(q[:, 0], p[0]), 1e-300)
+    dz = h / cells
+    dt = cfl * dz / c0
+    n_steps = max(1, math.ceil(t_end / dt - 1e-9))
+    if n_steps * (cells + 1) > 5e10:
+        raise NatmetricInputError(
+            f"{n_steps} steps of {cells + 1} nodes is beyond what natmetric runs; "
+            "lower t_end or cells"
+        )
+    dt = t_end / n_steps
+    kind, sched, t_off = _schedule(scene, k, vals, dt)
+    (_lo_side, lo_field, lo_value), (_hi_side, hi_field, hi_value) = sorted(k.BOUNDARY)
+    problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, k.FIELDS.index(lo_field),
+                            float(lo_value), k.FIELDS.index(hi_field), float(hi_value),
+                            RUNAWAY_LIMIT)  # fmt: skip
+    every = max(1, round(SAMPLE_INTERVAL / dt))
+    n_samples = n_steps // every + 1
+    samples = np.full((n_samples, nf, cells + 1), np.nan)
+    rec = ColumnRecord(every, 0, np.zeros((2, n_samples)), np.zeros(0, dtype=np.int64),
+                       np.zeros((0, nf, cells + 1)), np.zeros(0, dtype=np.int64),
+                       np.zeros(0))  # fmt: skip
+    t0 = time.perf_counter()
+    n, status, done = 0, OK, 0
+    samples[0] = q
+    while n < n_steps:
+        chunk = min(every, n_steps - n)
+        status, did = k.integrate_column(q, problem, n, chunk, rec)
+        done += did
+        if status != OK:
+            break
+        n += chunk
+        if n % every == 0:
+            samples[n // every] = q
+    wall = time.perf_counter() - t0
+    valid = np.isfinite(samples).all(axis=(1, 2))
+    samples = samples[valid]
+    times = np.nonzero(valid)[0] * every * dt
+    mags = np.abs(samples).max(axis=(1, 2)) if samples.size else np.zeros(0)
+    regime, at = _regime(
+        RUNAWAY if status != OK and STATUS[status] != "cfl-exceeded" else OK,
+        times, mags, samples.reshape(samples.shape[0], -1),
+    )  # fmt: skip
+    if status != OK:
+        at = done * dt
+        regime = "blow-up" if STATUS[status] != "cfl-exceeded" else "unresolved"
+    obs = _column_observables(k, q if status == OK else None, samples, times, p[0], t_off)
+    return SceneRun(scene.name, vals, STATUS[status], regime, t_end, dt, int(done), at, obs, wall,
+                    cells, times, samples, tuple(k.FIELDS))  # fmt: skip
+
+
+def _column_observables(k, final, samples, times, p_on, t_off) -> dict[str, float | None]:
+    names = tuple(k.OBSERVABLES)
+    keys = [f"{n}_{w}" for n in names for w in ("wall_end", "max_end")]
+    forced = math.isfinite(t_off)
+    if forced:
+        keys += [f"{n}_{w}" for n in names for w in
+                 ("wall_forced", "max_forced", "wall_residual", "max_residual")]  # fmt: skip
+    out: dict[str, float | None] = dict.fromkeys(keys)
+    if final is None or not names:
+        return out
+    end = k.observables_numpy(*final, *p_on)
+    for n in names:
+        v = np.broadcast_to(np.asarray(end[n], dtype=float), final.shape[1:])
+        out[f"{n}_wall_end"], out[f"{n}_max_end"] = float(v[0]), float(v.max())
+        if forced:
+            out[f"{n}_wall_residual"], out[f"{n}_max_residual"] = float(v[0]), float(v.max())
+    if forced:
+        sel = (times >= 0.5 * t_off - 1e-12) & (times <= 0.75 * t_off + 1e-12)
+        if sel.any():
+            win = samples[sel]
+            vals = k.observables_numpy(*np.moveaxis(win, 1, 0), *p_on)
+            for n in names:
+                v = np.broadcast_to(np.asarray(vals[n], dtype=float), (win.shape[0], win.shape[2]))
+                out[f"{n}_wall_forced"] = float(v[:, 0].mean())
+                out[f"{n}_max_forced"] = float(v.max(axis=1).mean())
+    return out
