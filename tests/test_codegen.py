@@ -23,7 +23,7 @@ def test_committed_kernel_is_fresh(capsys):
 def test_a_stale_copy_is_detected(tmp_path, monkeypatch, capsys):
     for t in committed.targets():
         (tmp_path / t.path.name).write_text(t.path.read_text())
-    text = committed.targets()[0].path.read_text()
+    text = _slope_target().path.read_text()
     (tmp_path / "slope_kernel.py").write_text(
         text.replace("r_U = body_force + d_sigma", "r_U = body_force + 2*d_sigma")
     )
@@ -34,8 +34,8 @@ def test_a_stale_copy_is_detected(tmp_path, monkeypatch, capsys):
 
 
 def test_header_names_the_command_and_the_input_hash():
-    text = committed.targets()[0].path.read_text()
-    spec = committed.targets()[0].build()
+    text = _slope_target().path.read_text()
+    spec = _slope_target().build()
     assert "natmetric codegen" in text and spec.digest() in text
     assert spec.digest() == k.SOURCE_SHA256
 
@@ -90,3 +90,7 @@ def test_small_alpha_keeps_its_digits():
     # Eps = 2 (cosh alpha - 1) ~ alpha^2: the naive form loses every digit at alpha = 1e-9
     aux = k.aux_numpy(np.array(1e-9), np.array(0.0), 0.0, 0.0, 0.0)
     assert abs(aux["eps"] / 1e-18 - 1) < 1e-8
+
+
+def _slope_target():
+    return next(t for t in committed.targets() if t.module == "slope_kernel")

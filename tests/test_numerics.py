@@ -9,7 +9,7 @@ from natmetric.numerics import richtmyer, rk4, schedules
 
 
 def test_generated_modules_carry_the_integrator_templates_verbatim():
-    text = committed.targets()[0].path.read_text()
+    text = _slope_target().path.read_text()
     for module in (schedules, richtmyer):
         assert "\n".join(render.template(module)) in text
     assert (
@@ -40,3 +40,7 @@ def test_a_second_process_loads_the_column_integrator_from_the_disk_cache():
         for _ in range(2)
     ]
     assert int(runs[1].stdout.strip()) >= 1, runs[1].stderr
+
+
+def _slope_target():
+    return next(t for t in committed.targets() if t.module == "slope_kernel")

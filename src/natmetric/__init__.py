@@ -47,6 +47,8 @@ _LAZY = {
     "derive": ("natmetric.scenes.law", "derive"),
     "run": ("natmetric.studies.run", "run"),
     "get_scene": ("natmetric.scenes.registry", "get_scene"),
+    "register": ("natmetric.scenes.registry", "register"),
+    "SceneEntry": ("natmetric.scenes.entry", "SceneEntry"),
 }
 
 __all__ = [

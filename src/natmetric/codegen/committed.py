@@ -31,20 +31,16 @@ class Target:
 
 
 def targets() -> list[Target]:
-    from natmetric.scenes.brick.model import bingham_spec, unified_spec
-    from natmetric.scenes.shear.model import kernel_spec as shear_spec
-    from natmetric.scenes.shear.model import stress_kernel_spec
-    from natmetric.scenes.slope.model import kernel_spec as slope_spec
-    from natmetric.scenes.slope3d.model import kernel_spec as slope3d_spec
+    """Every committed kernel of every registered scene, by module name."""
+    from natmetric.scenes.entry import resolve
+    from natmetric.scenes.registry import entries
 
-    return [
-        Target("slope_kernel", slope_spec),
-        Target("slope3d_kernel", slope3d_spec),
-        Target("shear_kernel", shear_spec),
-        Target("shear_stress_kernel", stress_kernel_spec),
-        Target("brick_bingham_kernel", bingham_spec),
-        Target("brick_unified_kernel", unified_spec),
+    found = [
+        Target(module, resolve(builder))
+        for entry in entries().values()
+        for module, builder in entry.kernels
     ]
+    return sorted(found, key=lambda t: t.module)
 
 
 def write_all() -> list[Path]:

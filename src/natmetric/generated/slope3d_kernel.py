@@ -216,6 +216,16 @@ def one_sided(q, j, side, dz, out):
 
 
 @njit(cache=True)
+def dirichlet(q, pr):
+    """The fields held fixed at the bottom node and at the top node."""
+    nn = q.shape[1]
+    for k in range(pr.lo_fields.shape[0]):
+        q[pr.lo_fields[k], 0] = pr.lo_values[k]
+    for k in range(pr.hi_fields.shape[0]):
+        q[pr.hi_fields[k], nn - 1] = pr.hi_values[k]
+
+
+@njit(cache=True)
 def richtmyer_step(q, work, pr, p):
     """One step in place: interior stages, boundary half cells, Dirichlet values."""
     half, new, buf = work
@@ -231,10 +241,9 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             qt[f] = q[f, j] + 0.5 * dt * r[f]
-        if side == 0:
-            qt[pr.lo_field] = pr.lo_value
-        else:
-            qt[pr.hi_field] = pr.hi_value
+        fixed, values = (pr.lo_fields, pr.lo_values) if side == 0 else (pr.hi_fields, pr.hi_values)
+        for k in range(fixed.shape[0]):
+            qt[fixed[k]] = values[k]
         hj = 0 if side == 0 else nn - 2
         sign = 1.0 if side == 0 else -1.0
         for f in range(nf):
@@ -243,8 +252,7 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             new[f, j] = q[f, j] + dt * r[f]
-    new[pr.lo_field, 0] = pr.lo_value
-    new[pr.hi_field, nn - 1] = pr.hi_value
+    dirichlet(new, pr)
     for f in range(nf):
         for j in range(nn):
             q[f, j] = new[f, j]
@@ -299,8 +307,7 @@ def integrate_column(q, pr, n0, n_steps, rec):
     p_on, p_off, dz, dt = pr.p_on, pr.p_off, pr.dz, pr.dt
     p = np.zeros(p_on.shape[0])
     p_prev = np.full(p_on.shape[0], np.nan)
-    q[pr.lo_field, 0] = pr.lo_value
-    q[pr.hi_field, nn - 1] = pr.hi_value
+    dirichlet(q, pr)
     for n in range(n_steps + 1):
         if n % CHECK_EVERY == 0 or n == n_steps:
             status = column_check(q, pr.limit)

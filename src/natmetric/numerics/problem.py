@@ -23,15 +23,16 @@ CHECK_EVERY = 8
 
 ColumnProblem = namedtuple(
     "ColumnProblem",
-    "dz dt p_on p_off schedule sched lo_field lo_value hi_field hi_value limit",
+    "dz dt p_on p_off schedule sched lo_fields lo_values hi_fields hi_values limit",
 )
 ColumnProblem.__doc__ = """What a column run holds fixed.
 
 dz, dt: node spacing and time step; p_on, p_off: kernel parameters with the
 forcing fully on and off, each step using p_off + f(t) (p_on - p_off);
 schedule: the index of f in the generated module's SCHEDULES, sched its
-parameters; lo_field/lo_value and hi_field/hi_value: the field held fixed at
-zeta = 0 and at the top (Dirichlet); limit: a field beyond it is a runaway.
+parameters; lo_fields/lo_values and hi_fields/hi_values: the fields held fixed
+at zeta = 0 and at the top (Dirichlet; int64 and float arrays); limit: a field
+beyond it is a runaway.
 """
 
 ColumnRecord = namedtuple(

@@ -478,10 +478,10 @@ def _boundary(scene, geom, F_inv, b_of, state_f, moved, fields, plain_f, checks)
             out.append((side, str(syms[0]), float(value)))
             checks.append((f"(BC.TensorP) at the {bc.at}: {syms[0]} = {float(value)}", "derived"))
     for side in (0, 1):
-        if scene.depends_on and sum(1 for s, _, _ in out if s == side) != 1:
+        if scene.depends_on and not any(s == side for s, _, _ in out):
             raise SceneDerivationError(
-                f"scene {scene.name}: the column integrator needs exactly one condition at the "
-                f"{('bottom', 'top')[side]}, got {sum(1 for s, _, _ in out if s == side)}"
+                f"scene {scene.name}: the column needs a boundary condition at the "
+                f"{('bottom', 'top')[side]}"
             )
     return tuple(out)
 

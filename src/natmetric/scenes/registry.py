@@ -1,11 +1,14 @@
 """Finding scenes: registered names, entry points, ``module:NAME`` and ``file.py:NAME``.
 
-:func:`get_scene` resolves what a user types after ``natmetric run``: a name
-registered here or by another package through the entry-point group
-``natmetric.scenes`` (each entry point loads a :class:`Scene`), a module path
-with the attribute holding the scene (``mypkg.scenes:shear``), or a Python
-file with it (``examples/planar_extension.py:scene``).  Generic layers
-(codegen, numerics, studies, the command line) find scenes only through here.
+Scenes are found only through here.  The built-in scene packages and any
+other package declare themselves in the entry-point group ``natmetric.scenes``
+(each entry point loads a :class:`~natmetric.scenes.base.SceneEntry` or a
+:class:`~natmetric.scenes.base.Scene`); :func:`register` adds one at run
+time.  :func:`get_scene` resolves what a user types after ``natmetric run``:
+a registered name, a module path with the attribute holding the scene
+(``mypkg.scenes:shear``), or a Python file with it
+(``examples/planar_extension.py:scene``).  Code generation takes the
+committed kernels from :func:`entries`, and the command line its subcommands.
 """
 
 from __future__ import annotations
@@ -17,32 +20,59 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
-from natmetric.scenes.base import Scene
+from natmetric.scenes.entry import SceneEntry
 
 ENTRY_POINT_GROUP = "natmetric.scenes"
-_REGISTRY: dict[str, Scene] = {}
+_REGISTRY: dict[str, SceneEntry] = {}
+_DECLARED: dict = {}  # name -> Scene
 
 
-def register(scene: Scene) -> Scene:
-    """Register ``scene`` under its name (a second scene of the same name is refused)."""
-    if not isinstance(scene, Scene):
+def _scene_type():
+    from natmetric.scenes.base import Scene  # sympy: only when a declaration is handled
+
+    return Scene
+
+
+def register(scene):
+    """Register a :class:`~natmetric.scenes.base.Scene` (or a :class:`SceneEntry`) under
+    its name; a different scene under a name already taken is refused."""
+    if isinstance(scene, SceneEntry):
+        old = _REGISTRY.get(scene.name)
+        if old is not None and old != scene:
+            raise NatmetricInputError(f"a different scene named {scene.name!r} is registered")
+        _REGISTRY[scene.name] = scene
+        return scene
+    if not isinstance(scene, _scene_type()):
         raise NatmetricInputError(f"register: expected a Scene, got {type(scene).__name__}")
-    old = _REGISTRY.get(scene.name)
-    if old is not None and old.digest() != scene.digest():
+    old = _DECLARED.get(scene.name)
+    if (old is not None and old.digest() != scene.digest()) or (
+        old is None and scene.name in _REGISTRY
+    ):
         raise NatmetricInputError(f"a different scene named {scene.name!r} is registered")
-    _REGISTRY[scene.name] = scene
+    _DECLARED[scene.name] = scene
+    _REGISTRY[scene.name] = SceneEntry(scene.name, scene.doc)
     return scene
 
 
-def registered() -> dict[str, Scene]:
-    """Every registered scene by name, entry points included."""
+def entries() -> dict[str, SceneEntry]:
+    """Every scene entry by name: the entry points' and the registered ones, sorted."""
     for ep in entry_points(group=ENTRY_POINT_GROUP):
         if ep.name not in _REGISTRY:
-            register(_as_scene(ep.load(), f"entry point {ep.name}"))
-    return dict(_REGISTRY)
+            obj = ep.load()
+            if isinstance(obj, SceneEntry):
+                register(obj)
+            else:
+                register(_as_scene(obj, f"entry point {ep.name}"))
+    return dict(sorted(_REGISTRY.items()))
 
 
-def _as_scene(obj, where: str) -> Scene:
+def registered() -> dict[str, SceneEntry]:
+    """The same as :func:`entries` (kept for readers of older code)."""
+    return entries()
+
+
+def _as_scene(obj, where: str):
+    Scene = _scene_type()
     if callable(obj) and not isinstance(obj, Scene):
         obj = obj()
     if not isinstance(obj, Scene):
@@ -50,16 +80,19 @@ def _as_scene(obj, where: str) -> Scene:
     return obj
 
 
-def get_scene(spec: str | Scene) -> Scene:
-    """The scene ``spec`` names (see the module docstring)."""
-    if isinstance(spec, Scene):
-        return spec
+def get_scene(spec):
+    """The :class:`~natmetric.scenes.base.Scene` that ``spec`` (a string, or a Scene)
+    names (see the module docstring)."""
+    if not isinstance(spec, str):
+        return _as_scene(spec, "get_scene")
     if ":" not in spec:
-        scenes = registered()
-        if spec in scenes:
-            return scenes[spec]
+        found = entries()
+        if spec in _DECLARED:
+            return _DECLARED[spec]
+        if spec in found:
+            return found[spec].scene()
         raise NatmetricInputError(
-            f"unknown scene {spec!r}; registered: {', '.join(sorted(scenes)) or 'none'}; "
+            f"unknown scene {spec!r}; registered: {', '.join(found) or 'none'}; "
             "or give module:NAME or path/to/file.py:NAME"
         )
     where, _, attr = spec.rpartition(":")

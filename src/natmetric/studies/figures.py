@@ -4,6 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from natmetric.errors import NatmetricInputError
+
+
+def require_matplotlib() -> None:
+    """A clear error (not a traceback) when the `plot` extra is missing."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError as exc:  # pragma: no cover - depends on the installed extras
+        raise NatmetricInputError("--plot needs matplotlib: pip install 'natmetric[plot]'") from exc
+
 
 def _pyplot():
     """matplotlib's pyplot on the Agg backend (files only, no screen)."""

@@ -211,16 +211,18 @@ def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple
         )
     dt = t_end / n_steps
     kind, sched, t_off = _schedule(scene, k, vals, dt)
-    (_lo_side, lo_field, lo_value), (_hi_side, hi_field, hi_value) = sorted(k.BOUNDARY)
-    problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, k.FIELDS.index(lo_field),
-                            float(lo_value), k.FIELDS.index(hi_field), float(hi_value),
-                            RUNAWAY_LIMIT)  # fmt: skip
+    sides = [[(k.FIELDS.index(f), float(v)) for s, f, v in k.BOUNDARY if s == side]
+             for side in (0, 1)]  # fmt: skip
+    lo, hi = (np.array([f for f, _ in c], dtype=np.int64) for c in sides)
+    lo_v, hi_v = (np.array([v for _, v in c], dtype=float) for c in sides)
+    problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, lo, lo_v, hi, hi_v, RUNAWAY_LIMIT)
     every = max(1, round(SAMPLE_INTERVAL / dt))
     n_samples = n_steps // every + 1
     samples = np.full((n_samples, nf, cells + 1), np.nan)
     rec = ColumnRecord(every, 0, np.zeros((2, n_samples)), np.zeros(0, dtype=np.int64),
                        np.zeros((0, nf, cells + 1)), np.zeros(0, dtype=np.int64),
                        np.zeros(0))  # fmt: skip
+    k.integrate_column(q.copy(), problem, 0, 1, rec)  # compile or load, outside the clock
     t0 = time.perf_counter()
     n, status, done = 0, OK, 0
     samples[0] = q

@@ -193,10 +193,10 @@ def _call(col: Column, q, fixed: tuple, window: tuple[int, int], rec: ColumnReco
     """Steps n0 .. n0 + n_steps (``window``) with the slope's boundary conditions (see
     :class:`Column`); ``fixed`` = (dz, dt, p_on, p_off, sched).  Returns (status, done)."""
     dz, dt, p_on, p_off, sched = fixed
+    wall, surface, zero = np.array([col.wall_field]), np.array([col.surface_field]), np.zeros(1)
     problem = ColumnProblem(
-        dz, dt, p_on, p_off, col.schedule, sched, col.wall_field, 0.0, col.surface_field, 0.0,
-        RUNAWAY_LIMIT,
-    )  # fmt: skip
+        dz, dt, p_on, p_off, col.schedule, sched, wall, zero, surface, zero, RUNAWAY_LIMIT
+    )
     return col.kernel.integrate_column(q, problem, window[0], window[1], rec)
 
 

@@ -1,0 +1,69 @@
+"""Simple shear's subcommand: shear."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from natmetric.studies.figures import require_matplotlib
+
+
+def cmd_shear(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.scenes.shear.flow import bingham_table, run_shear
+
+    if args.plot:
+        require_matplotlib()
+        from natmetric.scenes.shear.flow import run_stress
+        from natmetric.studies.figures import fig_shear
+
+        stresses = [run_stress(0.6 * k / 40, args.yield_) for k in range(41)]
+        fig_shear(
+            stresses, bingham_table(args.yield_, rates=(0.01, 0.03, 0.1, 0.2, 0.3)), args.plot
+        )
+    if args.stress is not None:
+        from natmetric.scenes.shear.flow import run_stress
+
+        r = run_stress(args.stress, args.yield_)
+        print(json.dumps(r.summary()) if args.json else r.summary())
+        return 0
+    results = bingham_table(args.yield_) if args.table else [run_shear(args.rate, args.yield_)]
+    if args.json:
+        out = [r.summary() for r in results]
+        print(json.dumps(out if args.table else out[0]))
+        return 0
+    print(
+        f"{'rate':>8} {'steady':>6} {'sigma~':>9} {'sqrt(Eps)':>9} {'nu sqrt(Eps)/rate-1':>20}"
+        f" {'Eps/sigma~^2':>12}"
+    )
+    for r in results:
+        if r.sigma is None:
+            print(f"{r.shear_rate:8.3g} {r.status}")
+            continue
+        print(
+            f"{r.shear_rate:8.3g} {r.steady!s:>6} {r.sigma:9.5f} {math.sqrt(r.eps):9.5f} "
+            f"{r.bingham_deviation:20.4f} {r.eps_over_sigma2:12.4f}"
+        )
+    return 0
+
+
+def add_commands(sub) -> None:
+    """Add ``shear`` to the command line's subparsers."""
+    sh = sub.add_parser("shear", help="steady simple shear against Bingham's law")
+    sh.add_argument("--rate", type=float, default=0.1, help="shear rate in 1/tau0")
+    sh.add_argument("--yield", dest="yield_", type=float, default=0.3, help="sigma_Y / S")
+    sh.add_argument(
+        "--table",
+        action="store_true",
+        help="a range of rates (where Eps ~ sigma^2/S^2 stops holding)",
+    )
+    sh.add_argument(
+        "--stress",
+        type=float,
+        default=None,
+        help="impose this shear stress sigma_xz/S instead of a rate",
+    )
+    sh.add_argument("--plot", metavar="FILE", help="draw the flow curve to FILE (PNG)")
+    sh.add_argument("--json", action="store_true", help="JSON output")
+    sh.set_defaults(func=cmd_shear)

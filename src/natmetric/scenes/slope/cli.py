@@ -1,0 +1,312 @@
+"""The slope's subcommands: slope, sweep, paper, convergence, bench (and `derive slope`)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from natmetric.errors import NatmetricInputError
+from natmetric.studies.figures import require_matplotlib
+
+
+def derive_slope_json() -> dict:
+    """`natmetric derive slope --json`: the derived system in the paper's dimensional symbols."""
+    import sympy as sp
+
+    from natmetric.scenes.slope.model import derive_system
+    from natmetric.symbolic import symbols as sy
+
+    system = derive_system()
+    field_names = ("alpha", "sigma", "U")
+    names = {f: sp.Function(n)(*f.args) for f, n in zip(system.fields, field_names, strict=True)}
+
+    def text(e: sp.Expr) -> str:
+        return sp.sstr(e.subs(sy.nu, system.nu_law).xreplace(names))
+
+    return {
+        "scene": "slope",
+        "fields": list(field_names),
+        "coordinates": ["zeta", "t"],
+        "rates": {
+            n: text(system.rates[f]) for f, n in zip(system.fields, field_names, strict=True)
+        },
+        "eps": text(system.eps),
+        "nu": text(system.nu_law),
+        "equations": {"alpha": "(*a)", "sigma": "(*s)", "U": "(*u)", "eps": "(Eps)", "nu": "(*3)"},
+    }
+
+
+def derive(args: argparse.Namespace) -> int:
+    """`natmetric derive slope`: the reduced system (eqs:1D) as the symbolic core derives it."""
+    import json
+
+    import sympy as sp
+
+    from natmetric.derivations.harness import compact
+    from natmetric.scenes.slope.model import derive_system
+
+    if args.json:
+        print(json.dumps(derive_slope_json(), indent=2))
+        return 0
+    system = derive_system()
+    labels = dict(zip(system.fields, ("(*a)", "(*s)", "(*u)"), strict=True))
+    for f in system.fields:
+        rhs = sp.simplify(compact(system.rates[f]))
+        name = compact(f)
+        if args.latex:
+            print(f"{labels[f]}: \\partial_t {sp.latex(name)} = {sp.latex(rhs)}")
+        else:
+            print(f"{labels[f]}  d_t {name} = {rhs}")
+    eps, nu = compact(system.eps), compact(system.nu_law)
+    print(f"(Eps): {sp.latex(eps) if args.latex else eps}")
+    print(f"(*3):  nu = {sp.latex(nu) if args.latex else nu}")
+    return 0
+
+
+def accuracy_argument(p: argparse.ArgumentParser) -> None:
+    from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY
+
+    p.add_argument(
+        "--accuracy",
+        type=float,
+        default=None,
+        metavar="TOL",
+        help="target relative error of steady and residual alpha; picks the cells "
+        f"from the measured convergence (default {DEFAULT_ACCURACY})",
+    )
+
+
+def case_arguments(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """The flags of one slope case (shared by `slope` and `slope3d`)."""
+    p.add_argument("--h", type=float, required=required, help="H / l0")
+    p.add_argument("--forcing", type=float, required=required, help="rho G_x H / S")
+    p.add_argument("--yield", dest="yield_", type=float, required=required, help="sigma_Y / S")
+    p.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
+    p.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
+    p.add_argument(
+        "--cells",
+        type=int,
+        default=None,
+        help="cells across the layer (default: chosen by --accuracy)",
+    )
+    accuracy_argument(p)
+    from natmetric.scenes.slope.accuracy import DEFAULT_CFL
+
+    p.add_argument(
+        "--cfl",
+        type=float,
+        default=DEFAULT_CFL,
+        help=f"Courant number, (0, 1] (default {DEFAULT_CFL})",
+    )
+    p.add_argument(
+        "--omega",
+        type=float,
+        default=0.0,
+        help="0: tilted slope; > 0: layer shaken at this angular frequency (1/tau0) "
+        "with --forcing the amplitude rho A omega^2 H / S",
+    )
+
+
+def case_from(args: argparse.Namespace, **override):
+    from natmetric.scenes.slope.flow import SlopeCase
+
+    kw = dict(h=args.h, forcing=args.forcing, yield_=args.yield_, t_star=args.t_star,
+              t_end=args.t_end, cells=args.cells, cfl=args.cfl, omega=args.omega,
+              accuracy=args.accuracy)  # fmt: skip
+    kw.update(override)
+    return SlopeCase(**kw)
+
+
+def cmd_slope(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.scenes.slope.flow import run_slope
+
+    case = case_from(args)
+    if args.plot:
+        require_matplotlib()
+    early = tuple(t for t in (5, 10, 25, 50) if t < case.t_end)
+    panel_times = (*early, case.t_star, 0.5 * (case.t_star + case.t_end), case.t_end)
+    result = run_slope(case, snapshot_times=panel_times)
+    if args.plot:
+        from natmetric.studies.figures import slope_panels
+
+        slope_panels(result, args.plot)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>20}: {value}")
+    return 0
+
+
+def fmt(v) -> str:
+    return "null" if v is None else f"{v:.6g}"
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from natmetric.scenes.slope.sweep import SweepError, load_cases, run_sweep, text_progress
+
+    if (args.source is None) == (args.preset is None):
+        raise NatmetricInputError("give a source file or --preset NAME (one of them)")
+    # validates every case before anything runs
+    cases = load_cases(args.source or args.preset, accuracy=args.accuracy)
+    try:
+        n = run_sweep(
+            cases,
+            Path(args.out),
+            jobs=args.jobs,
+            resume=args.resume,
+            progress=None if args.quiet else text_progress,
+            scheduler=args.scheduler,
+            settle=not args.full_runs,
+        )
+    except KeyboardInterrupt:
+        print(
+            f"natmetric sweep: interrupted; the finished cases are in {args.out}: "
+            "rerun with --resume to do the rest",
+            file=sys.stderr,
+        )
+        return 130
+    except SweepError as exc:
+        print(f"natmetric sweep: error: {exc}", file=sys.stderr)
+        return 1
+    print(f"{n} case(s) written to {args.out} ({len(cases) - n} already there)")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.scenes.slope.bench import run
+
+    result = run(quick=args.quick)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    for key in ("kernel", "hand", "numpy", "mol", "pyclaw"):
+        v = result[f"{key}_cell_updates_per_s"]
+        print(f"{key:>8}: {'n/a' if v is None else f'{v:.3g}'} cell updates/s")
+    print(f"parallel efficiency (2 cores vs 1): {result['parallel_efficiency']:.3f}")
+    for name, ratio in result["ratios"].items():
+        met = result["goals_met"][name]
+        print(f"{name:>20}: {'n/a' if ratio is None else f'{ratio:.3g}'}  (goal met: {met})")
+    return 0
+
+
+def cmd_convergence(args: argparse.Namespace) -> int:
+    import json
+    from dataclasses import asdict
+
+    from natmetric.scenes.slope import convergence as cv
+
+    if args.sample:
+        from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY
+
+        rows = cv.sample(n_cases=80)  # calibration: the first 80 points of the paper preset
+        held_out = cv.sample(start=80, cells=(), tols=(DEFAULT_ACCURACY,))  # the next 40
+        env, check = cv.envelopes(rows), cv.held(held_out)
+        rows += held_out
+        if args.json:
+            print(json.dumps({"rows": rows, "envelopes": env, "default_accuracy": check}))
+        else:
+            for k, v in env.items():
+                print(f"{k} = {v:.3g}  (natmetric.scenes.slope.accuracy: measured envelope x 1.25)")
+            for k, v in check.items():
+                print(f"at --accuracy {DEFAULT_ACCURACY}, 40 other cases: {k} = {v}")
+        return 0
+    if args.plot:
+        require_matplotlib()
+    points = cv.study()
+    order = cv.orders(points)
+    if args.plot:
+        from natmetric.studies.figures import fig_convergence
+
+        fig_convergence(points, args.plot)
+    if args.json:
+        print(json.dumps({"points": [asdict(p) for p in points],
+                          "orders": {" / ".join(k): v for k, v in order.items()}}))  # fmt: skip
+        return 0
+    print(
+        f"{'regime':>10} {'observable':>15} {'cells':>6} {'error':>10} {'order':>6} {'seconds':>8}"
+    )
+    for key, ords in order.items():
+        series = sorted((p for p in points if (p.regime, p.observable) == key),
+                        key=lambda p: p.cells)  # fmt: skip
+        for k, p in enumerate(series):
+            o = ords[k - 1] if k else None
+            print(f"{p.regime:>10} {p.observable:>15} {p.cells:>6} {p.error:>10.3g} "
+                  f"{'' if o is None else f'{o:.2f}':>6} {p.seconds:>8.3f}")  # fmt: skip
+    return 0
+
+
+def cmd_paper(args: argparse.Namespace) -> int:
+    from natmetric.scenes.slope.paper import reproduce
+
+    require_matplotlib()
+    report = reproduce(Path(args.out), quick=args.quick, jobs=args.jobs)
+    for fig, numbers in report.items():
+        print(f"\n{fig}:")
+        for k, v in numbers.items():
+            print(f"  {k}: {v:.4f}" if isinstance(v, float) else f"  {k}: {v}")
+    print(f"\nfigures and CSV files in {args.out}")
+    return 0
+
+
+def add_commands(sub) -> None:
+    """Add the slope's subcommands to the command line's subparsers."""
+    sl = sub.add_parser("slope", help="integrate one slope-flow case (section IV)")
+    case_arguments(sl)
+    sl.add_argument("--json", action="store_true", help="print one JSON object")
+    sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
+    sl.set_defaults(func=cmd_slope)
+
+    sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
+    sw.add_argument(
+        "source",
+        nargs="?",
+        help="a .csv or .toml file, or a preset: paper, paper-a1, "
+        "paper-a2, shake (add -quick for a small version)",
+    )
+    sw.add_argument("--preset", help="a preset by name (the same as giving it as source)")
+    accuracy_argument(sw)
+    sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
+    sw.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
+    sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on this Dask distributed scheduler (e.g. tcp://host:8786; needs the "
+        "'cluster' extra; start workers with --nthreads 1)",
+    )
+    sw.add_argument(
+        "--full-runs",
+        action="store_true",
+        help="integrate every case to t_end (default: stop once its observables settled)",
+    )
+    sw.set_defaults(func=cmd_sweep)
+
+    cv = sub.add_parser("convergence", help="error against grid and wall time (the trade)")
+    cv.add_argument("--json", action="store_true", help="print one JSON object")
+    cv.add_argument("--plot", metavar="FILE", help="draw error against cells and time (PNG)")
+    cv.add_argument(
+        "--sample",
+        action="store_true",
+        help="measure the error envelopes of natmetric.scenes.slope.accuracy over 80 cases of "
+        "the box and check the default accuracy on 40 others (about 10 minutes)",
+    )
+    cv.set_defaults(func=cmd_convergence)
+
+    be = sub.add_parser("bench", help="the generated kernel against its peers (one run)")
+    be.add_argument("--json", action="store_true", help="print one JSON object")
+    be.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test)")
+    be.set_defaults(func=cmd_bench)
+
+    pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
+    pa.add_argument("--out", required=True, help="output folder")
+    pa.add_argument("--quick", action="store_true", help="a small sweep for a first look")
+    pa.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    pa.set_defaults(func=cmd_paper)

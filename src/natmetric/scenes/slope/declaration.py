@@ -1,0 +1,65 @@
+"""The slope of section IV as a declaration: the map (u1), the paper's (g1) family, (Gravity).
+
+The same scene the paper reduces by hand, stated for the generic pipeline
+(:mod:`natmetric.scenes.law`): r = (xi + X(zeta, t), zeta) (u1), U = d_t X moved
+by (d1), the natural metric (g1) with parameters alpha, beta, integrated in the
+paper's variables alpha = -log b_zz and sigma~ = b_xz, gravity rho G_x
+switched off at T*, U = 0 at the wall (BC1) and the free surface (BC.TensorP),
+which the derivation reduces to sigma~ = 0 (BC2).  Its derived rates are the
+committed slope kernel's (tested at random points); ``natmetric slope`` uses the
+committed kernel, with the paper's floating-point rewrites and observables.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from natmetric.scenes.base import (
+    Bingham,
+    FieldValue,
+    FreeSurface,
+    NaturalMetricFamily,
+    Param,
+    Scene,
+    Schedule,
+    left_tensor,
+    time,
+)
+
+PARAMS = {
+    "h": Param(5.0, "l0", "> 0", "layer thickness H/l0"),
+    "forcing": Param(0.6, "rho G_x H/S", ">= 0", "streamwise gravity"),
+    "yield": Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress"),
+    "t_star": Param(100.0, "tau0", ">= 0", "the forcing stops at T*"),
+    "t_end": Param(200.0, "tau0", "> 0", "end of the run"),
+}
+
+
+def scene() -> Scene:
+    """The declared slope (see the module docstring)."""
+    xi, zeta = sp.symbols("xi zeta", real=True)
+    X = sp.Function("X")(zeta, time)
+    alpha, beta = sp.symbols("alpha beta", real=True)
+    g1 = sp.Matrix([[sp.exp(-alpha), beta], [beta, (1 + beta**2) * sp.exp(alpha)]])
+    b = left_tensor(2)
+    h, forcing = sp.symbols("h forcing", real=True)
+    return Scene(
+        name="slope",
+        labels=(xi, zeta),
+        map=(xi + X, zeta),
+        depends_on=(zeta,),
+        velocities={X: "U"},
+        body_force=(forcing / h, 0),
+        state=NaturalMetricFamily(
+            matrix=g1,
+            params=(alpha, beta),
+            variables={"alpha": -sp.log(b[1, 1]), "sigma": b[0, 1]},
+        ),
+        plasticity=Bingham(yield_="yield"),
+        schedule=Schedule("step", off="t_star"),
+        depth="h",
+        boundary=(FieldValue("U", 0.0, at="bottom"), FreeSurface(at="top")),
+        params=PARAMS,
+        observables={"alpha": "alpha", "sigma": "sigma"},
+        doc="the slope of uniform thickness (section IV), (u1), (g1), (Gravity)",
+    )

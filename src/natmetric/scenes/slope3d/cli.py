@@ -1,0 +1,54 @@
+"""The 3-D slope's subcommand: slope3d."""
+
+from __future__ import annotations
+
+import argparse
+
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes.slope.cli import case_arguments, case_from, fmt
+from natmetric.studies.figures import require_matplotlib
+
+
+def cmd_slope3d(args: argparse.Namespace) -> int:
+    import json
+
+    from natmetric.scenes.slope3d.flow import run_slope3d, table
+
+    if args.plot:
+        require_matplotlib()
+    if args.table:
+        rows = table(lambda f, y: case_from(args, forcing=f, yield_=y))
+        if args.plot:
+            from natmetric.studies.figures import fig_3d
+
+            fig_3d(rows, args.plot)
+        if args.json:
+            print(json.dumps(rows))
+        else:
+            keys = ("yield", "x", "n1_residual_wall", "n2_residual_wall", "alpha3_wall_forced",
+                    "alpha3_steady", "alpha2_wall_forced", "alpha3_wall_residual",
+                    "alpha2_wall_residual", "n1_2d_wall")  # fmt: skip
+            print(" ".join(f"{k:>20}" for k in keys))
+            for r in rows:
+                print(" ".join(f"{fmt(r[k]):>20}" for k in keys))
+        return 0
+    if args.forcing is None or args.yield_ is None:
+        raise NatmetricInputError("--forcing and --yield are required (or use --table)")
+    summary = run_slope3d(case_from(args)).summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>22}: {value}")
+    return 0
+
+
+def add_commands(sub) -> None:
+    """Add ``slope3d`` to the command line's subparsers."""
+    s3 = sub.add_parser("slope3d", help="the 3-D slope: residual normal-stress differences")
+    case_arguments(s3, required=False)
+    s3.set_defaults(h=2.0)
+    s3.add_argument("--table", action="store_true", help="sweep forcing and yield (figure data)")
+    s3.add_argument("--json", action="store_true", help="print one JSON object (--table: a list)")
+    s3.add_argument("--plot", metavar="FILE", help="with --table: draw the figure to FILE")
+    s3.set_defaults(func=cmd_slope3d)
