@@ -11,8 +11,8 @@ leaves a residual alpha.
 import argparse
 from pathlib import Path
 
+from natmetric.scenes.slope.figures import fig_shake
 from natmetric.scenes.slope.sweep import preset, read_results, run_sweep
-from natmetric.studies.figures import fig_shake
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--quick", action="store_true")

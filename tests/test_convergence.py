@@ -2,7 +2,12 @@
 
 import numpy as np
 
-from natmetric.scenes.slope.convergence import _invariant, elastic_exact, elastic_points, orders
+from natmetric.scenes.slope.convergence import (
+    elastic_exact,
+    elastic_points,
+    orders,
+    riemann_invariant,
+)
 from natmetric.scenes.slope.flow import SlopeCase, column, integrate_column
 
 
@@ -39,7 +44,7 @@ def test_elastic_exact_is_what_the_solver_converges_to():
             z, kind = (case.h, "b") if kind == "a" else (0.0, "a")
 
     wrong = np.array([unsigned(z, case.t_end) for z in zeta])
-    right = np.array([_invariant("a", z, case.t_end, 0.1, case.h) for z in zeta])
+    right = np.array([riemann_invariant("a", z, case.t_end, 0.1, case.h) for z in zeta])
     assert np.abs(wrong - right).max() > 0.05
 
 

@@ -41,6 +41,7 @@ from natmetric.numerics.problem import (
     ColumnRecord,
     OdeProblem,
 )
+from natmetric.numerics.windows import finite_or_none
 from natmetric.scenes.base import Scene
 
 RUNAWAY_LIMIT = 1e6
@@ -89,16 +90,14 @@ class SceneRun:
             "steps": self.steps,
             "cells": self.cells,
         }
-        out.update({k: _finite(v) for k, v in self.observables.items()})
+        out.update(
+            {
+                k: finite_or_none(None if v is None else float(v))
+                for k, v in self.observables.items()
+            }
+        )
         out["wall_seconds"] = self.wall_seconds
         return out
-
-
-def _finite(v):
-    if v is None:
-        return None
-    v = float(v)
-    return v if math.isfinite(v) else None
 
 
 def _regime(status: int, times: np.ndarray, mags: np.ndarray, rows: np.ndarray):

@@ -22,7 +22,7 @@ def cmd_brick(args: argparse.Namespace) -> int:
         require_matplotlib()
     results = [run_brick(v, **params) for v in variants]  # each uses the parameters it has
     if args.plot:
-        from natmetric.studies.figures import fig_h
+        from natmetric.scenes.brick.figures import fig_h
 
         fig_h(results, args.plot)
     if args.json:

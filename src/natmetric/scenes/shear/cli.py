@@ -15,8 +15,8 @@ def cmd_shear(args: argparse.Namespace) -> int:
 
     if args.plot:
         require_matplotlib()
+        from natmetric.scenes.shear.figures import fig_shear
         from natmetric.scenes.shear.flow import run_stress
-        from natmetric.studies.figures import fig_shear
 
         stresses = [run_stress(0.6 * k / 40, args.yield_) for k in range(41)]
         fig_shear(

@@ -140,7 +140,7 @@ def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
     before the clock starts; the one-off compile time is reported beside it."""
     from concurrent.futures import ProcessPoolExecutor
 
-    from natmetric.scenes.slope.sweep import _row, preset, warm
+    from natmetric.scenes.slope.sweep import preset, run_row, warm
 
     cases = preset("paper-quick")[:n_cases]
     walls, start = {}, {}
@@ -149,7 +149,7 @@ def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
         with ProcessPoolExecutor(max_workers=jobs, initializer=warm) as pool:
             list(pool.map(_pause, [0.3] * jobs))  # every worker has run its initializer
             start[jobs] = time.perf_counter() - t0
-            walls[jobs] = _best(lambda p=pool: list(p.map(_row, cases)), repeats)
+            walls[jobs] = _best(lambda p=pool: list(p.map(run_row, cases)), repeats)
     return {
         "parallel_efficiency": walls[1] / (2 * walls[2]),
         "parallel": {

@@ -130,7 +130,7 @@ def cmd_slope(args: argparse.Namespace) -> int:
     panel_times = (*early, case.t_star, 0.5 * (case.t_star + case.t_end), case.t_end)
     result = run_slope(case, snapshot_times=panel_times)
     if args.plot:
-        from natmetric.studies.figures import slope_panels
+        from natmetric.scenes.slope.figures import slope_panels
 
         slope_panels(result, args.plot)
     summary = result.summary()
@@ -222,7 +222,7 @@ def cmd_convergence(args: argparse.Namespace) -> int:
     points = cv.study()
     order = cv.orders(points)
     if args.plot:
-        from natmetric.studies.figures import fig_convergence
+        from natmetric.scenes.slope.figures import fig_convergence
 
         fig_convergence(points, args.plot)
     if args.json:

@@ -30,7 +30,7 @@ CELLS = (10, 20, 40, 80, 160, 320)
 REF_CELLS = 1280
 
 
-def _invariant(kind: str, z: float, t: float, f: float, H: float) -> float:
+def riemann_invariant(kind: str, z: float, t: float, f: float, H: float) -> float:
     """a = U + sigma~ (kind "a", carried towards the wall, d_t a = f along dz/dt = -1) or
     b = U - sigma~ ("b", towards the surface), traced back to t = 0 from rest: a = b
     at the surface (BC2), b = -a at the wall (BC1)."""
@@ -50,8 +50,8 @@ def _invariant(kind: str, z: float, t: float, f: float, H: float) -> float:
 def elastic_exact(h: float, body_force: float, zeta: np.ndarray, t: float):
     """(sigma~, U) of the linear waves d_t sigma~ = d_zeta U, d_t U = f + d_zeta sigma~
     (the slope equations (eqs:1D) at alpha = 0, nu = 0) from rest, exact."""
-    a = np.array([_invariant("a", z, t, body_force, h) for z in zeta])
-    b = np.array([_invariant("b", z, t, body_force, h) for z in zeta])
+    a = np.array([riemann_invariant("a", z, t, body_force, h) for z in zeta])
+    b = np.array([riemann_invariant("b", z, t, body_force, h) for z in zeta])
     return 0.5 * (a - b), 0.5 * (a + b)
 
 

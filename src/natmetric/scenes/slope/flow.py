@@ -20,6 +20,7 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import CFL_LIMIT, OK, STATUS, ColumnProblem, ColumnRecord
+from natmetric.numerics.windows import finite_or_none, settled, window_stats
 from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
 
 MIN_CELLS = 8
@@ -252,17 +253,9 @@ class SlopeResult:
 def summarize(result, fields: tuple[str, ...]) -> dict:
     """A run's JSON object: its case, ``fields`` and energy budget, non-finite as None."""
     out = {"case": {k.rstrip("_"): v for k, v in asdict(result.case).items()}}
-    out.update({k: _finite(getattr(result, k)) for k in fields})
-    out["energy"] = {k: _finite(v) for k, v in result.energy.items()}
+    out.update({k: finite_or_none(getattr(result, k)) for k in fields})
+    out["energy"] = {k: finite_or_none(v) for k, v in result.energy.items()}
     return out
-
-
-def _finite(v):
-    if isinstance(v, float | np.floating):
-        return float(v) if math.isfinite(v) else None
-    if isinstance(v, np.bool_):
-        return bool(v)
-    return v
 
 
 def regime_of(forcing: float, yield_: float) -> str:
@@ -284,15 +277,6 @@ def steady_prediction(case: SlopeCase) -> tuple[float | None, float | None]:
 
     zeta_Y = k.zeta_yield(case.h, case.forcing, case.yield_)
     return max(0.0, zeta_Y), k.alpha_max_steady(case.forcing)
-
-
-def _window_stats(t: np.ndarray, v: np.ndarray, t0: float, t1: float):
-    sel = (t >= t0 - 1e-12) & (t <= t1 + 1e-12)
-    if not sel.any():
-        return None, None, False
-    w = v[sel]
-    mean, spread = float(w.mean()), float(w.max() - w.min())
-    return mean, spread, bool(spread <= STEADY_TOLERANCE * abs(mean))
 
 
 #: Early stopping (``settle=True``, the sweep's default), checked every SETTLE_CHUNK
@@ -356,18 +340,6 @@ class ColumnRun:
         stored = energy["kinetic"] + energy["elastic"]
         energy["balance_residual"] = energy["work"] - energy["dissipation"] - stored
         return energy
-
-
-def _settled(times, rows, t_now: float, window: float, tol: float) -> bool:
-    """Every row of ``rows`` varies by at most ``tol`` of its mean over [t_now - window, t_now]."""
-    sel = times >= t_now - window - 1e-9
-    if times.size == 0 or times[0] > t_now - window + 1e-9:
-        return False  # the window is not covered yet
-    for v in rows:
-        w = v[sel]
-        if w.max() - w.min() > tol * abs(w.mean()):
-            return False
-    return True
 
 
 def integrate_column(
@@ -470,7 +442,7 @@ def _settling(case, col, q, fixed, steps, rec, times):
         if (
             n < n_off
             and settled_at is None
-            and _settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE)
+            and settled(t, (hist[0], hist[1], hist[u_row]), t_now, window, SETTLE_TOLERANCE)
         ):
             settled_at = t_now
             skipped = (snap_steps > n) & (snap_steps <= n_off)
@@ -505,13 +477,13 @@ def run_slope(
     cut = run.settled_at if run.settled_at is not None else run.frozen_at
     if cut is not None and cut < t_window:  # stopped early: the window before the cut
         f0, f1 = cut - settle_window(case), cut
-    forced = _window_stats(times, amax, f0, f1)
-    forced_wall = _window_stats(times, awall, f0, f1)
-    forced_u = _window_stats(times, u_top, f0, f1)
+    forced = window_stats(times, amax, f0, f1, STEADY_TOLERANCE)
+    forced_wall = window_stats(times, awall, f0, f1, STEADY_TOLERANCE)
+    forced_u = window_stats(times, u_top, f0, f1, STEADY_TOLERANCE)
     r0, r1 = case.t_end - 0.25 * (case.t_end - case.t_star), case.t_end
     if run.frozen_at is not None:
         r0, r1 = run.frozen_at - settle_window(case), run.frozen_at
-    resid = _window_stats(times, amax, r0, r1)
+    resid = window_stats(times, amax, r0, r1, STEADY_TOLERANCE)
     zeta = np.linspace(0.0, case.h, n + 1)
     y_height = None
     k_w = wanted.index(t_window)

@@ -55,7 +55,7 @@ def _where(row: dict | None) -> tuple | None:
 
 def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     """Run everything; return the comparison numbers (also printed by the CLI)."""
-    from natmetric.studies.figures import fig_a1, fig_a2, slope_panels
+    from natmetric.scenes.slope.figures import fig_a1, fig_a2, slope_panels
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

@@ -188,7 +188,8 @@ def case_key(c: SlopeCase) -> tuple[float, ...]:
     return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl, c.omega))
 
 
-def _row(c: SlopeCase, settle: bool = True) -> dict:
+def run_row(c: SlopeCase, settle: bool = True) -> dict:
+    """One case run and turned into its CSV row (the inputs, then RESULT_COLUMNS)."""
     s = run_slope(c, settle=settle, energy=False).summary()
     row = {
         "h": c.h,
@@ -238,7 +239,7 @@ def _local(todo, jobs, settle, write, retries):
         pool = ProcessPoolExecutor(max_workers=jobs, initializer=warm, initargs=(_schedules(todo),))
         broken = False
         try:
-            futures = {pool.submit(_row, c, settle): k for k, c in remaining.items()}
+            futures = {pool.submit(run_row, c, settle): k for k, c in remaining.items()}
             for fut in as_completed(futures):
                 if isinstance(fut.exception(), BrokenProcessPool):
                     broken = True
@@ -299,7 +300,7 @@ def _dask(todo, client, settle, write, retries):
                 "kernels run one per core, start workers with --nthreads 1\n"
             )
         client.register_plugin(Warm())
-        futures = [client.submit(_row, c, settle, pure=False, retries=retries) for c in todo]
+        futures = [client.submit(run_row, c, settle, pure=False, retries=retries) for c in todo]
         try:
             for fut in dask_completed(futures):
                 write(fut.result())

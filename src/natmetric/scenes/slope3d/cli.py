@@ -19,7 +19,7 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
     if args.table:
         rows = table(lambda f, y: case_from(args, forcing=f, yield_=y))
         if args.plot:
-            from natmetric.studies.figures import fig_3d
+            from natmetric.scenes.slope3d.figures import fig_3d
 
             fig_3d(rows, args.plot)
         if args.json:

@@ -25,9 +25,10 @@ from functools import cache
 import numpy as np
 
 from natmetric.numerics.problem import STATUS
+from natmetric.numerics.windows import window_stats
 from natmetric.scenes.slope.flow import (
+    STEADY_TOLERANCE,
     SlopeCase,
-    _window_stats,
     column,
     integrate_column,
     regime_of,
@@ -125,7 +126,7 @@ def run_slope3d(case: SlopeCase, compare_2d: bool = True) -> Slope3DResult:
     if ok:
         drift = float(max(np.abs(det_b(sn) - 1).max() for sn in snaps))
         a3_wall = -np.log(snaps[:, 2, 0])
-        a3f = _window_stats(t, a3_wall, 0.5 * case.t_star, 0.75 * case.t_star)[0]
+        a3f = window_stats(t, a3_wall, 0.5 * case.t_star, 0.75 * case.t_star, STEADY_TOLERANCE)[0]
         a3r = float(a3_wall[-1])
         rest_end = at_rest(snaps[-1])
         n1, n2 = rest_end[0] - rest_end[1], rest_end[1] - rest_end[2]

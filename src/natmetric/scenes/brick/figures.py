@@ -1,0 +1,29 @@
+"""Duran's brick's figure: Fig. H, x (and x_nat) against theta."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from natmetric.studies.figures import pyplot, save
+
+
+def fig_h(results: list, path: str) -> None:
+    """x against theta, forward (solid) and backward (broken), x_nat in red: the paper's Fig. H."""
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), squeeze=False)
+    for ax, r in zip(axes[0], results, strict=True):
+        turn = int(np.argmax(r.theta))
+        ax.plot(r.theta[: turn + 1], r.x[: turn + 1], "k-", lw=1, label="x, theta rising")
+        ax.plot(r.theta[turn:], r.x[turn:], "k--", lw=1, label="x, theta falling")
+        if r.x_nat is not None:
+            ax.plot(r.theta[: turn + 1], r.x_nat[: turn + 1], "r-", lw=2, label="x_nat")
+            ax.plot(r.theta[turn:], r.x_nat[turn:], "r--", lw=2)
+        ax.set_xlabel(r"$\theta$")
+        ax.set_ylabel("x")
+        ax.set_title(
+            f"({'abc'[['coulomb', 'bingham', 'unified'].index(r.variant)]}) "
+            f"{r.variant}: {r.slip_events} slips",
+            fontsize=9,
+        )
+        ax.legend(fontsize=7)
+    save(plt, fig, path)

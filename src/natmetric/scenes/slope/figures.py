@@ -1,0 +1,145 @@
+"""The slope's figures: the Fig. E panels, Fig. A1, Fig. A2, the shaken layer, convergence."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from natmetric.studies.figures import markers, pyplot, save
+
+
+def slope_panels(result, path: str) -> None:
+    """alpha, sigma~ and U against zeta at the snapshot times (the paper's Fig. E)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
+    names = (r"$\alpha$", r"$\tilde\sigma$", r"$U$")
+    cmap = plt.get_cmap("viridis")
+    times = result.snapshot_times
+    for k, t in enumerate(times):
+        snap = result.snapshots[k]
+        if not np.isfinite(snap).all():
+            continue
+        color = cmap(k / max(1, len(times) - 1))
+        for f, ax in enumerate(axes[:3]):
+            ax.plot(snap[f], result.zeta, color=color, label=f"t = {t:g}")
+    for f, ax in enumerate(axes[:3]):
+        ax.set_xlabel(names[f])
+        ax.set_ylabel(r"$\zeta / \ell_0$")
+    if result.yield_height_steady is not None:
+        for ax in axes[:3]:
+            ax.axhline(result.yield_height_steady, color="0.5", lw=0.8, ls="--")
+    axes[0].legend(fontsize=7)
+    axes[3].plot(result.times, result.alpha_max, color="k")
+    if result.alpha_max_steady is not None:
+        axes[3].axhline(result.alpha_max_steady, color="r", lw=0.8, ls="--", label="(z4)")
+        axes[3].legend(fontsize=7)
+    axes[3].set_xlabel(r"$t / \tau_0$")
+    axes[3].set_ylabel(r"$\max_\zeta \alpha$")
+    c = result.case
+    fig.suptitle(
+        f"h = {c.h:g}, rho G_x H : sigma_Y : S = {c.forcing:g} : {c.yield_:g} : 1, "
+        f"T* = {c.t_star:g}"
+    )
+    save(plt, fig, path)
+
+
+def fig_a1(rows: list[dict], path: str, spatial: list[dict] = ()) -> None:
+    """Steady alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1).
+
+    ``rows``: steady flows, alpha at the wall (the maximum of the flowing
+    solution); ``spatial``: the paper's spatial maximum where it passes the
+    steadiness test, drawn small and grey (near yield it holds a frozen band)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    q = np.linspace(0, 0.75, 200)
+    ax.plot(q, -0.5 * np.log(1 - q**2), "k-", lw=1, label="(z4)")
+    if spatial:
+        ax.scatter(
+            [r["forcing"] for r in spatial],
+            [r["alpha_max_forced"] for r in spatial],
+            s=4,
+            color="0.6",
+            marker="x",
+            linewidths=0.5,
+            label=r"spatial max (paper's observable)",
+        )
+    markers(ax, rows, lambda r: r["forcing"], lambda r: r["alpha_wall_forced"])
+    ax.set_xlabel(r"$\rho G_x H / S$")
+    ax.set_ylabel(r"steady $\alpha$ at the wall")
+    ax.set_title("circles T* = 100, triangles T* = 200; size/colour: sigma_Y/S", fontsize=8)
+    ax.legend(fontsize=8)
+    save(plt, fig, path)
+
+
+def fig_a2(rows: list[dict], path: str) -> None:
+    """Residual max alpha (S/sigma_Y)^2 against rho G_x H / sigma_Y, with the fit (*r)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    markers(
+        ax,
+        rows,
+        lambda r: r["forcing"] / r["yield"],
+        lambda r: r["alpha_max_residual"] / r["yield"] ** 2,
+    )
+    x = np.linspace(1.0, 1.3, 50)
+    ax.plot(x, 0.75 * x - 0.2, "k--", lw=1, label="(*r): 0.75 x - 0.2")
+    ax.axvline(1.0, color="0.6", lw=0.6)
+    ax.set_xlim(0.4, 3.2)  # the fitted range and around it; larger x are in the CSV
+    ax.set_ylim(0, None)
+    ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
+    ax.set_ylabel(r"residual $\max_\zeta \alpha \; (S/\sigma_Y)^2$")
+    ax.legend(fontsize=8)
+    save(plt, fig, path)
+
+
+def fig_shake(rows: list[dict], path: str) -> None:
+    """Residual max alpha of the shaken layer against the amplitude, one line per omega."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    omegas = sorted({r["omega"] for r in rows})
+    cmap = plt.get_cmap("plasma")
+    for k, w in enumerate(omegas):
+        sel = sorted((r for r in rows if r["omega"] == w), key=lambda r: r["forcing"])
+        ax.plot(
+            [r["forcing"] for r in sel],
+            [r["alpha_max_residual"] for r in sel],
+            "o-",
+            ms=3,
+            color=cmap(k / max(1, len(omegas) - 1)),
+            label=f"omega = {w:g}",
+        )
+    y = rows[0]["yield"] if rows else 0.3
+    ax.axvline(y, color="0.6", lw=0.6, ls="--")
+    ax.set_xlabel(r"amplitude $\rho A \omega^2 H / S$")
+    ax.set_ylabel(r"residual $\max_\zeta \alpha$")
+    ax.set_title(
+        f"shaken layer, h = {rows[0]['h']:g}, sigma_Y/S = {y:g}" if rows else "", fontsize=9
+    )
+    ax.legend(fontsize=7)
+    save(plt, fig, path)
+
+
+def fig_convergence(points: list, path: str) -> None:
+    """Error against wall time, one line per (regime, observable) of a convergence
+    study (natmetric.scenes.slope.convergence.study), labelled with the cells at each point."""
+    plt = pyplot()
+    fig, (ax_n, ax_t) = plt.subplots(1, 2, figsize=(11, 4.2))
+    keys = list(dict.fromkeys((p.regime, p.observable) for p in points))
+    for key in keys:
+        series = sorted((p for p in points if (p.regime, p.observable) == key),
+                        key=lambda p: p.cells)  # fmt: skip
+        series = [p for p in series if p.error > 0]
+        if not series:
+            continue
+        label = f"{key[0]}: {key[1]}"
+        ax_n.loglog([p.cells for p in series], [p.error for p in series], "o-", label=label)
+        ax_t.loglog([p.seconds for p in series], [p.error for p in series], "o-", label=label)
+    n = np.array([10, 320])
+    ax_n.loglog(n, 0.5 / n, "k:", lw=1, label="first order")
+    ax_n.loglog(n, 5.0 / n**2, "k--", lw=1, label="second order")
+    ax_n.set_xlabel("cells across the layer")
+    ax_t.set_xlabel("wall time of the run (s, one core)")
+    for ax in (ax_n, ax_t):
+        ax.set_ylabel("relative error")
+        ax.grid(True, which="both", alpha=0.3)
+    ax_n.legend(fontsize=7)
+    save(plt, fig, path)
