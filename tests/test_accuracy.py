@@ -36,6 +36,7 @@ def test_cells_and_accuracy_together_are_refused():
         SlopeCase(h=1, forcing=0.5, yield_=0.3, cells=40, accuracy=0.03)
 
 
+@pytest.mark.slow
 def test_the_target_holds_where_the_residual_error_is_largest():
     """The unsteady regime (x = 0.66), among the worst of the calibration sample:
     at the default accuracy the residual alpha is within 3 % of a 640-cell run, while

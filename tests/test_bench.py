@@ -4,9 +4,12 @@ speed lives in the benchmark, not in tests)."""
 import json
 import math
 
+import pytest
+
 from natmetric.cli import main
 
 
+@pytest.mark.slow
 def test_bench_quick_reports_every_peer(capsys):
     assert main(["bench", "--quick", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)

@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from natmetric.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -49,6 +51,7 @@ REQUIRED_LABELS = [
 ]
 
 
+@pytest.mark.slow
 def test_verify_passes_and_lists_every_required_label(capsys):
     assert main(["verify", "--brief"]) == 0
     out = capsys.readouterr().out

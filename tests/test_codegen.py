@@ -14,12 +14,14 @@ from natmetric.scenes.slope.model import derive_system
 from natmetric.symbolic import symbols as sy
 
 
+@pytest.mark.slow
 def test_committed_kernel_is_fresh(capsys):
     assert committed.stale() == []
     assert main(["codegen", "--check"]) == 0
     assert "fresh" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_a_stale_copy_is_detected(tmp_path, monkeypatch, capsys):
     for t in committed.targets():
         (tmp_path / t.path.name).write_text(t.path.read_text())

@@ -25,17 +25,17 @@ def _t_off(run):
 
 def test_the_hand_written_kernel_is_the_same_scheme_bit_for_bit(kernel_run):
     dz, dt, n, f, y = _args(kernel_run)
-    q = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, _t_off(kernel_run))
+    q = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, (f, y, _t_off(kernel_run)))
     assert np.array_equal(q, kernel_run.snapshots[-1])
     assert np.abs(q[0]).max() > 0.01  # it yielded: the whole law was exercised
     # the comparison catches a changed scheme: a different switch-off time differs
-    other = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, 0.5 * CASE.t_star)
+    other = hand_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, (f, y, 0.5 * CASE.t_star))
     assert np.abs(other - kernel_run.snapshots[-1]).max() > 1e-3
 
 
 def test_the_numpy_reference_matches_to_rounding(kernel_run):
     dz, dt, n, f, y = _args(kernel_run)
-    q = numpy_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, f, y, _t_off(kernel_run))
+    q = numpy_integrate(np.zeros((3, CASE.cells + 1)), dz, dt, n, (f, y, _t_off(kernel_run)))
     assert np.abs(q - kernel_run.snapshots[-1]).max() < 1e-12
 
 
@@ -44,7 +44,7 @@ def test_the_method_of_lines_converges_to_the_same_solution():
     ref = integrate_column(case, column(), energy=False).snapshots[-1]
     errors = []
     for n in (20, 40, 80):
-        q, nfev = mol_integrate(np.zeros((3, n + 1)), case.h / n, 4.0, 0.3, 0.3, 5.0, 1e-6)
+        q, nfev = mol_integrate(np.zeros((3, n + 1)), case.h / n, 4.0, (0.3, 0.3, 5.0), 1e-6)
         assert nfev > 0
         errors.append(np.abs(q - ref[:, :: 320 // n]).max())
     assert errors[0] > errors[1] > errors[2]

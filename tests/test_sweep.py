@@ -153,6 +153,7 @@ def test_a_case_whose_worker_dies_is_retried(tmp_path):
     assert [float(r["forcing"]) for r in rows] == [c.forcing for c in cases]  # once each
 
 
+@pytest.mark.slow
 def test_a_dask_cluster_writes_the_same_csv_as_a_local_run(tmp_path):
     distributed = pytest.importorskip("distributed")
     cases = _quick_cases(4)
@@ -186,6 +187,7 @@ def test_an_unreachable_scheduler_is_a_clear_error(tmp_path, capsys, monkeypatch
     assert not out.exists()  # nothing half-written
 
 
+@pytest.mark.slow
 def test_a_dask_worker_that_dies_mid_sweep_has_its_case_rescheduled(tmp_path):
     distributed = pytest.importorskip("distributed")
     cases, out = _quick_cases(6), tmp_path / "out.csv"

@@ -285,7 +285,7 @@ def derive(scene: Scene) -> DerivedScene:
 
     # 3. a declared family: validated, reduced, and its chain rule is the b form
     if isinstance(scene.state, NaturalMetricFamily):
-        _check_family(scene, geom, F, Fdot, compact, K_b, B, checks)
+        _check_family(scene, geom, (F, Fdot), (compact, K_b, B), checks)
 
     # 4. state variables
     names, b_of, var_rates, reduced = _state_variables(scene, B, checks)
@@ -366,7 +366,7 @@ def derive(scene: Scene) -> DerivedScene:
             )
 
     fields = (*names, *velocities)
-    boundary = _boundary(scene, geom, F_inv, b_of, state_f, moved, fields, plain_f, checks)
+    boundary = _boundary(scene, geom, (F_inv, b_of, state_f), (moved, fields, plain_f), checks)
     initial = _initial(scene, names, b_of, velocities)
     obs_names = {"b": b_of, **{nm: sp.Symbol(nm, real=True) for nm in fields}}
     observables = {k: scene.formula(v, obs_names, f"observable {k}")
@@ -390,8 +390,11 @@ def _depends(expr: sp.Expr, atom) -> bool:
     return any(abs(complex(d.evalf(30, subs=random_point(syms, rng)))) > 1e-18 for _ in range(3))
 
 
-def _check_family(scene, geom, F, Fdot, compact, K_b, B, checks) -> None:
-    """Step 3 of the module docstring for a :class:`NaturalMetricFamily`."""
+def _check_family(scene, geom, kinematics, target, checks) -> None:
+    """Step 3 of the module docstring for a :class:`NaturalMetricFamily`; ``kinematics`` =
+    (F, d_t F), ``target`` = (the left-tensor rate, K in b, the matrix of b symbols)."""
+    F, Fdot = kinematics
+    compact, K_b, B = target
     from natmetric.symbolic.reduction import reduce_relaxation
 
     fam = scene.state
@@ -429,7 +432,12 @@ def _jets_of(expr: sp.Expr, moved) -> list:
     return sorted(found, key=sp.default_sort_key)
 
 
-def _boundary(scene, geom, F_inv, b_of, state_f, moved, fields, plain_f, checks):
+def _boundary(scene, geom, state, names, checks):
+    """Step 6 of the module docstring: (side, field, value) for each condition; ``state``
+    = (F^-1, b in the state variables, the state functions), ``names`` = (the moved map
+    functions, the field names, the map from functions to plain symbols)."""
+    F_inv, b_of, state_f = state
+    moved, fields, plain_f = names
     out: list[tuple[int, str, float]] = []
     for bc in scene.boundary:
         side = {"bottom": 0, "top": 1}.get(bc.at)

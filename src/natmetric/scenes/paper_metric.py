@@ -45,6 +45,7 @@ def kernel_parts(
     Y: sp.Symbol,
     eps: sp.Expr,
     nu_law: sp.Expr,
+    *,
     rates: list[sp.Expr],
     names: list[str],
 ):

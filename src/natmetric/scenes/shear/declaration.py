@@ -11,6 +11,14 @@ import sympy as sp
 
 from natmetric.scenes.base import Bingham, LeftTensor, Param, Scene, left_tensor, time
 
+#: The committed kernel this declaration is derived into by the paper's route.
+COMMITTED_KERNEL = "shear_kernel"
+
+
+def committed_parameters(v: dict[str, float]) -> tuple[float, ...]:
+    """The committed kernel's parameters for declared values: (shear_rate, yield_stress)."""
+    return (v["rate"], v["yield"])
+
 
 def scene() -> Scene:
     xi, zeta = sp.symbols("xi zeta", real=True)

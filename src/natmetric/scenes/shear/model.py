@@ -79,8 +79,8 @@ def kernel_spec() -> KernelSpec:
         Y,
         to_plain(system.eps),
         to_plain(system.nu_law),
-        [to_plain(system.rates[f]) for f in system.fields],
-        [f"d_t {f.func.__name__}" for f in system.fields],
+        rates=[to_plain(system.rates[f]) for f in system.fields],
+        names=[f"d_t {f.func.__name__}" for f in system.fields],
     )
     doc = (
         "Simple shear r = (xi + gamma(t) zeta, zeta) at a constant shear rate: d_t alpha and\n"
@@ -122,8 +122,8 @@ def stress_kernel_spec() -> KernelSpec:
         Y,
         to_plain(system.eps),
         to_plain(system.nu_law),
-        [to_plain(system.rates[alpha_f])],
-        ["d_t alpha"],
+        rates=[to_plain(system.rates[alpha_f])],
+        names=["d_t alpha"],
     )
     doc = (
         "Simple shear at an imposed shear stress: d_t alpha from (d7), (r3) with sigma~ held\n"

@@ -69,14 +69,14 @@ def kernel_speed(cells: int = 200, t_end: float = 50.0, repeats: int = 3) -> dic
         integrate_column(case, col, energy=False)
 
     def hand():
-        hand_integrate(np.zeros((3, nodes)), dz, dt, n_steps, force, y, 2 * t_end)
+        hand_integrate(np.zeros((3, nodes)), dz, dt, n_steps, (force, y, 2 * t_end))
 
     np_steps = max(1, n_steps // 50)  # numpy is slow: a fiftieth of the run
 
     def numpy_run():
-        numpy_integrate(np.zeros((3, nodes)), dz, dt, np_steps, force, y, 2 * t_end)
+        numpy_integrate(np.zeros((3, nodes)), dz, dt, np_steps, (force, y, 2 * t_end))
 
-    hand_integrate(np.zeros((3, nodes)), dz, dt, 2, force, y, 2 * t_end)  # compile
+    hand_integrate(np.zeros((3, nodes)), dz, dt, 2, (force, y, 2 * t_end))  # compile
     updates = nodes * n_steps
     return {
         "kernel_cell_updates_per_s": updates / _best(kernel, repeats),
@@ -112,8 +112,8 @@ def matched_mol(
         for rtol in rtols:
             t0 = time.perf_counter()
             q, nfev = mol_integrate(
-                np.zeros((3, n + 1)), kcase.h / n, t_end, kcase.forcing / kcase.h,
-                kcase.yield_, 2 * t_end, rtol,
+                np.zeros((3, n + 1)), kcase.h / n, t_end,
+                (kcase.forcing / kcase.h, kcase.yield_, 2 * t_end), rtol,
             )  # fmt: skip
             wall = time.perf_counter() - t0
             err = _error(q, ref[:, :: ref_cells // n])

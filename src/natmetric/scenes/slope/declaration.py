@@ -34,6 +34,14 @@ PARAMS = {
     "t_end": Param(200.0, "tau0", "> 0", "end of the run"),
 }
 
+#: The committed kernel this declaration is derived into by the paper's route.
+COMMITTED_KERNEL = "slope_kernel"
+
+
+def committed_parameters(v: dict[str, float]) -> tuple[float, ...]:
+    """The committed kernel's parameters for declared values: (body_force, yield_stress)."""
+    return (v["forcing"] / v["h"], v["yield"])
+
 
 def scene() -> Scene:
     """The declared slope (see the module docstring)."""

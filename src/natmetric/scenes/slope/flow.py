@@ -116,6 +116,7 @@ class SlopeCase:
     @classmethod
     def from_dimensional(
         cls,
+        *,
         H: float,
         S: float,
         rho: float,
@@ -381,8 +382,9 @@ def integrate_column(
         status, done = _call(col, q, fixed, (0, n_steps), rec)
         settled_at = frozen_at = None
     else:
-        status, done, settled_at, frozen_at = _settling(case, col, q, fixed, (n_steps, n_off),
-                                                        rec, times)  # fmt: skip
+        status, done, settled_at, frozen_at = _settling(
+            case, col, q, fixed, (n_steps, n_off), record=(rec, times)
+        )
     wall = time.perf_counter() - t0
     valid = np.isfinite(history[0])
     return ColumnRun(
@@ -402,9 +404,10 @@ def integrate_column(
     )
 
 
-def _settling(case, col, q, fixed, steps, rec, times):
+def _settling(case, col, q, fixed, steps, *, record):
     """The chunked integration behind ``integrate_column(settle=True)``; ``steps`` =
-    (n_steps, n_off)."""
+    (n_steps, n_off), ``record`` = (the ColumnRecord, the sample times)."""
+    rec, times = record
     dt = fixed[1]
     n_steps, n_off = steps
     sample_every, history, snap_steps, snaps = (

@@ -183,8 +183,8 @@ def kernel_spec() -> KernelSpec:
         Y,
         eps,
         to_plain(system.nu_law),
-        [to_plain(system.rates[f]) for f in system.fields],
-        [f"d_t {f.func.__name__}" for f in system.fields],
+        rates=[to_plain(system.rates[f]) for f in system.fields],
+        names=[f"d_t {f.func.__name__}" for f in system.fields],
     )
     doc = (
         "(eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)\n"

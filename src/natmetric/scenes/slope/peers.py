@@ -27,8 +27,12 @@ from natmetric.jit import njit
 
 
 @njit
-def _rates(a, s, u, da, ds, du, f, y):
-    """(*a), (*s), (*u) with Eps (Eps) and nu (*3), written by hand."""
+def _rates(m, d, p):
+    """(*a), (*s), (*u) with Eps (Eps) and nu (*3), written by hand: the fields m =
+    (alpha, sigma~, U), their d/dzeta d and p = (body force, sigma_Y/S)."""
+    a, s, _ = m
+    _, ds, du = d
+    f, y = p
     em = math.expm1(a)
     e1 = em + 1.0
     eps = em * em / e1 + s * s * e1
@@ -45,8 +49,10 @@ def _one_sided(v, side, dz):
 
 
 @njit
-def hand_integrate(q, dz, dt, n_steps, force, yield_, t_off):
-    """Richtmyer steps on q in place, exactly the scheme of natmetric.numerics.richtmyer."""
+def hand_integrate(q, dz, dt, n_steps, physics):
+    """Richtmyer steps on q in place, exactly the scheme of natmetric.numerics.richtmyer;
+    ``physics`` = (body force, sigma_Y/S, the switch-off time)."""
+    force, yield_, t_off = physics
     a, s, u = q[0], q[1], q[2]
     nn = a.shape[0]
     ha, hs, hu = np.empty(nn - 1), np.empty(nn - 1), np.empty(nn - 1)
@@ -58,15 +64,16 @@ def hand_integrate(q, dz, dt, n_steps, force, yield_, t_off):
         for j in range(nn - 1):
             ma, ms, mu = 0.5 * (a[j] + a[j + 1]), 0.5 * (s[j] + s[j + 1]), 0.5 * (u[j] + u[j + 1])
             ra, rs, ru = _rates(
-                ma, ms, mu, (a[j + 1] - a[j]) / dz, (s[j + 1] - s[j]) / dz,
-                (u[j + 1] - u[j]) / dz, f, yield_,
+                (ma, ms, mu),
+                ((a[j + 1] - a[j]) / dz, (s[j + 1] - s[j]) / dz, (u[j + 1] - u[j]) / dz),
+                (f, yield_),
             )  # fmt: skip
             ha[j], hs[j], hu[j] = ma + 0.5 * dt * ra, ms + 0.5 * dt * rs, mu + 0.5 * dt * ru
         for j in range(1, nn - 1):
             ra, rs, ru = _rates(
-                0.5 * (ha[j - 1] + ha[j]), 0.5 * (hs[j - 1] + hs[j]), 0.5 * (hu[j - 1] + hu[j]),
-                (ha[j] - ha[j - 1]) / dz, (hs[j] - hs[j - 1]) / dz, (hu[j] - hu[j - 1]) / dz,
-                f, yield_,
+                (0.5 * (ha[j - 1] + ha[j]), 0.5 * (hs[j - 1] + hs[j]), 0.5 * (hu[j - 1] + hu[j])),
+                ((ha[j] - ha[j - 1]) / dz, (hs[j] - hs[j - 1]) / dz, (hu[j] - hu[j - 1]) / dz),
+                (f, yield_),
             )  # fmt: skip
             na[j], ns[j], nu_[j] = a[j] + dt * ra, s[j] + dt * rs, u[j] + dt * ru
         for side in range(2):
@@ -74,8 +81,9 @@ def hand_integrate(q, dz, dt, n_steps, force, yield_, t_off):
             hj = 0 if side == 0 else nn - 2
             sign = 1.0 if side == 0 else -1.0
             ra, rs, ru = _rates(
-                a[j], s[j], u[j], _one_sided(a, side, dz), _one_sided(s, side, dz),
-                _one_sided(u, side, dz), f, yield_,
+                (a[j], s[j], u[j]),
+                (_one_sided(a, side, dz), _one_sided(s, side, dz), _one_sided(u, side, dz)),
+                (f, yield_),
             )  # fmt: skip
             ta, ts, tu = a[j] + 0.5 * dt * ra, s[j] + 0.5 * dt * rs, u[j] + 0.5 * dt * ru
             if side == 0:
@@ -83,9 +91,13 @@ def hand_integrate(q, dz, dt, n_steps, force, yield_, t_off):
             else:
                 ts = 0.0
             ra, rs, ru = _rates(
-                0.5 * (ta + ha[hj]), 0.5 * (ts + hs[hj]), 0.5 * (tu + hu[hj]),
-                sign * (ha[hj] - ta) / (0.5 * dz), sign * (hs[hj] - ts) / (0.5 * dz),
-                sign * (hu[hj] - tu) / (0.5 * dz), f, yield_,
+                (0.5 * (ta + ha[hj]), 0.5 * (ts + hs[hj]), 0.5 * (tu + hu[hj])),
+                (
+                    sign * (ha[hj] - ta) / (0.5 * dz),
+                    sign * (hs[hj] - ts) / (0.5 * dz),
+                    sign * (hu[hj] - tu) / (0.5 * dz),
+                ),
+                (f, yield_),
             )  # fmt: skip
             na[j], ns[j], nu_[j] = a[j] + dt * ra, s[j] + dt * rs, u[j] + dt * ru
         nu_[0] = 0.0
@@ -102,9 +114,11 @@ def _np_one_sided(q: np.ndarray, side: int, dz: float) -> np.ndarray:
     return (3.0 * q[:, -1] - 4.0 * q[:, -2] + q[:, -3]) / (2.0 * dz)
 
 
-def numpy_integrate(q, dz, dt, n_steps, force, yield_, t_off, rates_numpy=None):
+def numpy_integrate(q, dz, dt, n_steps, physics, rates_numpy=None):
     """The Richtmyer scheme of natmetric.numerics.richtmyer vectorized over the nodes with numpy,
-    on the generated ``rates_numpy`` (the reference the compiled kernel must match)."""
+    on the generated ``rates_numpy`` (the reference the compiled kernel must match);
+    ``physics`` = (body force, sigma_Y/S, the switch-off time)."""
+    force, yield_, t_off = physics
     if rates_numpy is None:
         from natmetric.generated.slope_kernel import rates_numpy
 
@@ -135,12 +149,14 @@ def numpy_integrate(q, dz, dt, n_steps, force, yield_, t_off, rates_numpy=None):
     return q
 
 
-def mol_integrate(q, dz, t_end, force, yield_, t_off, rtol, atol=None):
+def mol_integrate(q, dz, t_end, physics, rtol, atol=None):
     """The method of lines: second-order differences in zeta (central inside,
     one-sided at the ends, as the scheme's boundary predictor), (BC1)/(BC2) held by
     zero rates, DOP853 in time at tolerance ``rtol``.  Returns (q at t_end, number of
-    right-hand-side evaluations)."""
+    right-hand-side evaluations); ``physics`` = (body force, sigma_Y/S, switch-off time)."""
     from scipy.integrate import solve_ivp
+
+    force, yield_, t_off = physics
 
     from natmetric.generated.slope_kernel import rates_numpy
 

@@ -312,6 +312,7 @@ def _dask(todo, client, settle, write, retries):
 def run_sweep(
     cases: list[SlopeCase],
     out: Path,
+    *,
     jobs: int | None = None,
     resume: bool = False,
     progress: Callable[[int, int], None] | None = None,

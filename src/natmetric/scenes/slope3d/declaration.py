@@ -19,6 +19,11 @@ from natmetric.scenes.base import (
     time,
 )
 from natmetric.scenes.slope.declaration import PARAMS
+from natmetric.scenes.slope.declaration import committed_parameters as _slope_parameters
+
+#: The committed kernel this declaration is derived into (with the same parameters as 2-D).
+COMMITTED_KERNEL = "slope3d_kernel"
+committed_parameters = _slope_parameters
 
 
 def scene() -> Scene:

@@ -1,0 +1,69 @@
+"""Every registered scene: its declaration derives the law its committed kernel integrates,
+its committed kernels are fresh, its subcommands are on the command line."""
+
+import importlib
+import random
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from natmetric.cli import build_parser
+from natmetric.codegen import committed
+from natmetric.scenes.law import derive
+from natmetric.scenes.registry import entries
+
+ENTRIES = entries()
+DECLARED = [name for name, e in ENTRIES.items() if e.declaration]
+
+
+def test_the_built_in_scenes_are_registered_through_the_entry_point_group():
+    assert {"slope", "slope3d", "shear", "brick"} <= set(ENTRIES)
+    assert ENTRIES["brick"].declaration == ""  # a point mass, not a continuum map
+    with pytest.raises(Exception, match="no declaration"):
+        ENTRIES["brick"].scene()
+
+
+@pytest.mark.parametrize("name", DECLARED)
+def test_the_declaration_derives_the_committed_kernels_rates(name):
+    """The generic pipeline on the declaration and the scene's own derivation (with its
+    floating-point rewrites) give the same rates at random states."""
+    entry = ENTRIES[name]
+    module = importlib.import_module(entry.declaration.partition(":")[0])
+    kernel = importlib.import_module(f"natmetric.generated.{module.COMMITTED_KERNEL}")
+    law = derive(entry.scene())
+    assert law.fields == tuple(kernel.FIELDS)
+    syms = [law.symbol(f) for f in law.fields]
+    dsyms = [law.symbol(f"d_{f}") for f in law.fields]
+    psyms = list(entry.scene().symbols().values())
+    fn = sp.lambdify([*syms, *dsyms, *psyms], law.explicit_rates())
+    rng = random.Random(4)
+    scene = entry.scene()
+    for _ in range(10):
+        values = {n: p.default * rng.uniform(0.5, 1.0) for n, p in scene.params.items()}
+        if "yield" in values:
+            values["yield"] = rng.uniform(0.0, 0.4)
+        state = np.array(kernel.INITIAL) + np.array([rng.uniform(-0.3, 0.3) for _ in syms])
+        if not law.reduced:  # b on det b = 1, where the kernel's K is (r3)
+            n_b = len(law.state)
+            det = float(
+                sp.Matrix(law.b).det().subs(dict(zip(syms[:n_b], state[:n_b], strict=False)))
+            )
+            state[:n_b] /= det ** (1 / law.scene.n_d)
+        grads = [rng.uniform(-0.5, 0.5) for _ in syms]
+        ours = fn(*state, *grads, *[values[n] for n in scene.params])
+        ref = kernel.rates(*state, *grads, *module.committed_parameters(values))
+        assert ours == pytest.approx(ref, rel=1e-10, abs=1e-12)
+
+
+@pytest.mark.parametrize("name", list(ENTRIES))
+def test_every_scene_contributes_fresh_kernels_and_its_subcommands(name):
+    entry = ENTRIES[name]
+    modules = {t.module for t in committed.targets()}
+    assert {m for m, _ in entry.kernels} <= modules
+    commands = set(build_parser()._subparsers._group_actions[0].choices)
+    assert name in commands
+
+
+def test_the_committed_kernels_are_fresh():
+    assert committed.stale() == []
