@@ -18,7 +18,7 @@ DECLARED = [name for name, e in ENTRIES.items() if e.declaration]
 
 
 def test_the_built_in_scenes_are_registered_through_the_entry_point_group():
-    assert {"slope", "slope3d", "shear", "brick"} <= set(ENTRIES)
+    assert {"slope", "shaken_layer", "slope3d", "shear", "brick"} <= set(ENTRIES)
     assert ENTRIES["brick"].declaration == ""  # a point mass, not a continuum map
     with pytest.raises(Exception, match="no declaration"):
         ENTRIES["brick"].scene()
@@ -62,7 +62,7 @@ def test_every_scene_contributes_fresh_kernels_and_its_subcommands(name):
     modules = {t.module for t in committed.targets()}
     assert {m for m, _ in entry.kernels} <= modules
     commands = set(build_parser()._subparsers._group_actions[0].choices)
-    assert name in commands
+    assert name in commands or not entry.commands
 
 
 def test_the_committed_kernels_are_fresh():

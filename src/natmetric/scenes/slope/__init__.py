@@ -10,3 +10,9 @@ ENTRY = SceneEntry(
     commands="natmetric.scenes.slope.cli:add_commands",
     derive="natmetric.scenes.slope.cli:derive",
 )
+
+SHAKEN = SceneEntry(
+    name="shaken_layer",
+    doc="the slope's layer shaken along x (natmetric slope --omega W)",
+    declaration="natmetric.scenes.slope.declaration:shaken_scene",
+)

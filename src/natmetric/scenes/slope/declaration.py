@@ -43,16 +43,20 @@ def committed_parameters(v: dict[str, float]) -> tuple[float, ...]:
     return (v["forcing"] / v["h"], v["yield"])
 
 
-def scene() -> Scene:
-    """The declared slope (see the module docstring)."""
+def scene(shaken: bool = False) -> Scene:
+    """The declared slope (see the module docstring); ``shaken``: the layer shaken
+    horizontally instead (Nakahara and Matsuo), body force rho A omega^2 sin(omega t)
+    for t < T*, ``forcing`` the amplitude rho A omega^2 H/S."""
     xi, zeta = sp.symbols("xi zeta", real=True)
     X = sp.Function("X")(zeta, time)
     alpha, beta = sp.symbols("alpha beta", real=True)
     g1 = sp.Matrix([[sp.exp(-alpha), beta], [beta, (1 + beta**2) * sp.exp(alpha)]])
     b = left_tensor(2)
     h, forcing = sp.symbols("h forcing", real=True)
+    params = {**PARAMS, "omega": Param(0.3, "1/tau0", "> 0", "angular frequency")} if shaken \
+        else PARAMS  # fmt: skip
     return Scene(
-        name="slope",
+        name="shaken_layer" if shaken else "slope",
         labels=(xi, zeta),
         map=(xi + X, zeta),
         depends_on=(zeta,),
@@ -64,10 +68,19 @@ def scene() -> Scene:
             variables={"alpha": -sp.log(b[1, 1]), "sigma": b[0, 1]},
         ),
         plasticity=Bingham(yield_="yield"),
-        schedule=Schedule("step", off="t_star"),
+        schedule=Schedule("sine", off="t_star", omega="omega")
+        if shaken
+        else Schedule("step", off="t_star"),
         depth="h",
         boundary=(FieldValue("U", 0.0, at="bottom"), FreeSurface(at="top")),
-        params=PARAMS,
+        params=params,
         observables={"alpha": "alpha", "sigma": "sigma"},
-        doc="the slope of uniform thickness (section IV), (u1), (g1), (Gravity)",
+        doc="the layer shaken along x"
+        if shaken
+        else "the slope of uniform thickness (section IV), (u1), (g1), (Gravity)",
     )
+
+
+def shaken_scene() -> Scene:
+    """The shaken layer (see :func:`scene`)."""
+    return scene(shaken=True)
