@@ -18,7 +18,7 @@ DECLARED = [name for name, e in ENTRIES.items() if e.declaration]
 
 
 def test_the_built_in_scenes_are_registered_through_the_entry_point_group():
-    assert {"slope", "shaken_layer", "slope3d", "shear", "brick"} <= set(ENTRIES)
+    assert {"slope", "shaken_layer", "slope3d", "shear", "shear_stress", "brick"} <= set(ENTRIES)
     assert ENTRIES["brick"].declaration == ""  # a point mass, not a continuum map
     with pytest.raises(Exception, match="no declaration"):
         ENTRIES["brick"].scene()
@@ -30,7 +30,8 @@ def test_the_declaration_derives_the_committed_kernels_rates(name):
     floating-point rewrites) give the same rates at random states."""
     entry = ENTRIES[name]
     module = importlib.import_module(entry.declaration.partition(":")[0])
-    kernel = importlib.import_module(f"natmetric.generated.{module.COMMITTED_KERNEL}")
+    kernel_name, committed_parameters = module.COMMITTED[name]
+    kernel = importlib.import_module(f"natmetric.generated.{kernel_name}")
     law = derive(entry.scene())
     assert law.fields == tuple(kernel.FIELDS)
     syms = [law.symbol(f) for f in law.fields]
@@ -52,7 +53,7 @@ def test_the_declaration_derives_the_committed_kernels_rates(name):
             state[:n_b] /= det ** (1 / law.scene.n_d)
         grads = [rng.uniform(-0.5, 0.5) for _ in syms]
         ours = fn(*state, *grads, *[values[n] for n in scene.params])
-        ref = kernel.rates(*state, *grads, *module.committed_parameters(values))
+        ref = kernel.rates(*state, *grads, *committed_parameters(values))
         assert ours == pytest.approx(ref, rel=1e-10, abs=1e-12)
 
 

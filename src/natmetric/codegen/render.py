@@ -150,6 +150,7 @@ def render(
         *[f"Note: {n}" for n in spec.notes],
         '"""',
         "",
+        "import functools  # noqa: F401 (numpy's Max/Min prints use it)",
         "import math",
         "",
         "import numpy",

@@ -10,6 +10,7 @@ Duran's brick with the Bingham-like element, (h1)-(h3): fields x, v, x_nat, thet
 m = G = k = 1; nu(T) = (kappa/mu) max(0, 1 - T_Y/|T|) written as a branch.
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

@@ -10,6 +10,7 @@ Duran's brick by the unified equation (h4): fields x, v, theta; m = G = k = 1;
 nu = c (s0 + (1 - s0) min(1, |v|/v_eps)), s0 = max(0, 1 - mu_s N/|F|).
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

@@ -10,6 +10,7 @@ Simple shear r = (xi + gamma(t) zeta, zeta) at a constant shear rate: d_t alpha 
 d_t sigma~ from (d7), (r3), (e6), nondimensional (S = eta_p = 1).
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

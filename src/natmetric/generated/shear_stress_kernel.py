@@ -10,6 +10,7 @@ Simple shear at an imposed shear stress: d_t alpha from (d7), (r3) with sigma~ h
 fixed (the shear rate follows from d_t sigma~ = 0), nondimensional (S = eta_p = 1).
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

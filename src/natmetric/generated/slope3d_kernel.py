@@ -14,6 +14,7 @@ Nondimensional (S = rho = eta_p = 1, section IV D); body_force = (rho G_x H/S)/(
 yield_stress = sigma_Y/S.
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

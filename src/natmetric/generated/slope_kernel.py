@@ -12,6 +12,7 @@ Arguments: the fields, their d/dzeta, body_force = (rho G_x H/S)/(H/l0),
 yield_stress = sigma_Y/S.
 """
 
+import functools  # noqa: F401 (numpy's Max/Min prints use it)
 import math
 
 import numpy

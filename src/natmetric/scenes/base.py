@@ -33,6 +33,8 @@ from natmetric.symbolic.safe_input import parse_expression, reject_strings
 
 #: The time symbol of every scene.
 time = T
+#: A drive whose rate is solved so that the scene's ``held`` state variables stay fixed.
+SOLVED = sp.Symbol("SOLVED")
 
 _RANGE = re.compile(
     r"^\s*(?:(?P<op>>=|>|<=|<)\s*(?P<bound>[-+0-9.eE]+|inf)"
@@ -216,7 +218,12 @@ class Scene:
         not integrated yet.
     drive:
         Imposed rates of map functions, {function: rate}: d f/dt = rate (times the
-        schedule factor).
+        schedule factor); a rate :data:`SOLVED` is the unknown that keeps the ``held``
+        state variables fixed (an imposed stress instead of an imposed rate).
+    held:
+        {state variable: parameter}: the variable held at the parameter's value, its
+        rate equation solved for the SOLVED drive rates (named d<function>_dt, usable
+        in observables); held variables are parameters, not fields.
     velocities:
         For each map function moved by the momentum equation, the name of its
         velocity field: {X(zeta, t): "U"}.
@@ -254,6 +261,7 @@ class Scene:
     boundary: tuple[FieldValue | FreeSurface, ...] = ()
     initial: Mapping[str, float] = field(default_factory=dict)
     observables: Mapping[str, sp.Expr | str] = field(default_factory=dict)
+    held: Mapping[str, str] = field(default_factory=dict)
     doc: str = ""
 
     def __post_init__(self) -> None:
@@ -283,6 +291,15 @@ class Scene:
             raise NatmetricInputError(
                 f"scene {self.name}: a column scene names its height parameter (depth=...)"
             )
+        solved = sum(1 for v in self.drive.values() if v is SOLVED)
+        if solved != len(self.held):
+            raise NatmetricInputError(
+                f"scene {self.name}: {solved} SOLVED drive rate(s) for {len(self.held)} held "
+                "state variable(s): give one held variable per solved rate"
+            )
+        for var, par in self.held.items():
+            if par not in self.params:
+                raise NatmetricInputError(f"scene {self.name}: held {var} names unknown {par!r}")
         for name in (self.schedule.off, self.schedule.omega):
             if name and name not in self.params:
                 raise NatmetricInputError(f"scene {self.name}: schedule names unknown {name!r}")

@@ -42,7 +42,14 @@ from sympy.core.function import AppliedUndef
 
 from natmetric.codegen.spec import KernelSpec
 from natmetric.errors import NatmetricInputError
-from natmetric.scenes.base import FieldValue, FreeSurface, NaturalMetricFamily, Scene, left_tensor
+from natmetric.scenes.base import (
+    SOLVED,
+    FieldValue,
+    FreeSurface,
+    NaturalMetricFamily,
+    Scene,
+    left_tensor,
+)
 from natmetric.symbolic.algebra import adjugate_plain, compare, det_plain, jet_symbols, random_point
 from natmetric.symbolic.constitutive import K_r3, relaxation_rate, strain_energy
 from natmetric.symbolic.constitutive import stress as stress_d6
@@ -250,8 +257,13 @@ def derive(scene: Scene) -> DerivedScene:
     F = geom.F
     Fdot = F.diff(t)
     kin = {}
+    solved = {}
     for s, rate in drive.items():
-        kin[s.diff(t)] = f_t * scene.canonical(rate)
+        if rate is SOLVED:  # held by a state variable, not scaled by the schedule
+            solved[s] = sp.Symbol(f"d{s.func.__name__}_dt", real=True)
+            kin[s.diff(t)] = solved[s]
+        else:
+            kin[s.diff(t)] = f_t * scene.canonical(rate)
     for X, U in vel.items():
         kin[X.diff(t)] = U
         kin[X.diff(zeta, t)] = U.diff(zeta)
@@ -301,6 +313,36 @@ def derive(scene: Scene) -> DerivedScene:
         _require(compare(K_form, K_b.xreplace(to_state)), "K on det b = 1", checks)
     else:
         K_form = K_b.xreplace(to_state)
+
+    # 4b. held state variables: their rates, = 0, solved for the SOLVED drive rates
+    solved_rates: dict[str, sp.Expr] = {}
+    if scene.held:
+        P_held = {v: P[par] for v, par in scene.held.items()}
+        unknown = [v for v in scene.held if v not in names]
+        if unknown:
+            raise SceneDerivationError(
+                f"scene {scene.name}: held {unknown} are not state variables"
+            )
+        eqs = [rates_state[names.index(v)] for v in scene.held]
+        r_syms = list(solved.values())
+        M = sp.Matrix([[sp.diff(e, r) for r in r_syms] for e in eqs])
+        rhs = sp.Matrix([-e.subs({r: 0 for r in r_syms}) for e in eqs])
+        if any(sp.diff(e, r, 2) != 0 for e in eqs for r in r_syms) or det_plain(M) == 0:
+            raise SceneDerivationError(
+                f"scene {scene.name}: the held variables' rates are not linear and regular in "
+                "the solved drive rates"
+            )
+        sol = adjugate_plain(M) * rhs / det_plain(M)
+        on_held = {sp.Symbol(v, real=True): s for v, s in P_held.items()}
+        solution = {r: sp.cancel(sol[k]) for k, r in enumerate(r_syms)}
+        keep = [k for k, nm in enumerate(names) if nm not in scene.held]
+        rates_state = [rates_state[k].subs(solution).xreplace(on_held) for k in keep]
+        names = [names[k] for k in keep]
+        b_of = b_of.xreplace(on_held)
+        eps, K_form = eps.xreplace(on_held), K_form.xreplace(on_held)
+        solved_rates = {str(r): e.xreplace(on_held) for r, e in solution.items()}
+        checks.append((f"the drive rates {', '.join(solved_rates)} from d_t of the held "
+                       f"{', '.join(scene.held)} = 0", "exact (linear coefficients)"))  # fmt: skip
 
     # 5. momentum for the velocities (column scenes)
     velocities = [moved[X] for X in moved]
@@ -368,10 +410,12 @@ def derive(scene: Scene) -> DerivedScene:
     fields = (*names, *velocities)
     boundary = _boundary(scene, geom, (F_inv, b_of, state_f), (moved, fields, plain_f), checks)
     initial = _initial(scene, names, b_of, velocities)
-    obs_names = {"b": b_of, **{nm: sp.Symbol(nm, real=True) for nm in fields}}
+    nu = scene.plasticity.nu(EPS, P)
+    explicit = {K: K_form, NU: nu.subs(EPS, eps)}
+    obs_names = {"b": b_of, **{nm: sp.Symbol(nm, real=True) for nm in fields},
+                 **{k: e.subs(explicit) for k, e in solved_rates.items()}}  # fmt: skip
     observables = {k: scene.formula(v, obs_names, f"observable {k}")
                    for k, v in scene.observables.items()}  # fmt: skip
-    nu = scene.plasticity.nu(EPS, P)
     return DerivedScene(scene, fields, tuple(names), tuple(rates), b_of, eps, K_form, nu, reduced,
                         L.subs(plain_f), boundary, initial, observables, tuple(checks),
                         pressure_eqs)  # fmt: skip

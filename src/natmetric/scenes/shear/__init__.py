@@ -12,3 +12,9 @@ ENTRY = SceneEntry(
     ),
     commands="natmetric.scenes.shear.cli:add_commands",
 )
+
+STRESS = SceneEntry(
+    name="shear_stress",
+    doc="simple shear at an imposed stress (natmetric shear --stress S)",
+    declaration="natmetric.scenes.shear.declaration:stress_scene",
+)

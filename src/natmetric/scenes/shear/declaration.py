@@ -1,23 +1,23 @@
-"""Simple shear at an imposed rate as a declaration: r = (xi + gamma(t) zeta, zeta).
+"""Simple shear as a declaration: r = (xi + gamma(t) zeta, zeta), at an imposed rate or stress.
 
-Homogeneous (integrated with RK4), d gamma/dt = rate, in the paper's variables
-alpha = -log b_zz and sigma~ = b_xz; its rates equal the committed shear
-kernel's (tested at random points).
+Homogeneous (integrated with RK4), in the paper's variables alpha = -log b_zz
+and sigma~ = b_xz.  At an imposed rate d gamma/dt = rate; at an imposed stress
+sigma~ is held and d gamma/dt is solved from d_t sigma~ = 0.  Their rates equal
+the committed shear kernels' (tested at random points).
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from natmetric.scenes.base import Bingham, LeftTensor, Param, Scene, left_tensor, time
+from natmetric.scenes.base import SOLVED, Bingham, LeftTensor, Param, Scene, left_tensor, time
 
-#: The committed kernel this declaration is derived into by the paper's route.
-COMMITTED_KERNEL = "shear_kernel"
-
-
-def committed_parameters(v: dict[str, float]) -> tuple[float, ...]:
-    """The committed kernel's parameters for declared values: (shear_rate, yield_stress)."""
-    return (v["rate"], v["yield"])
+#: The committed kernels these declarations are derived into by the paper's route, and
+#: their parameters for declared values.
+COMMITTED = {
+    "shear": ("shear_kernel", lambda v: (v["rate"], v["yield"])),
+    "shear_stress": ("shear_stress_kernel", lambda v: (v["stress"], v["yield"])),
+}
 
 
 def scene() -> Scene:
@@ -37,4 +37,26 @@ def scene() -> Scene:
         },
         observables={"sigma": "sigma", "alpha": "alpha", "n1": "b[0, 0] - b[1, 1]"},
         doc="steady simple shear at an imposed rate",
+    )
+
+
+def stress_scene() -> Scene:
+    """Simple shear at an imposed shear stress sigma_xz/S = stress (creep)."""
+    xi, zeta = sp.symbols("xi zeta", real=True)
+    gamma = sp.Function("gamma")(time)
+    b = left_tensor(2)
+    return Scene(
+        name="shear_stress",
+        labels=(xi, zeta),
+        map=(xi + gamma * zeta, zeta),
+        drive={gamma: SOLVED},
+        held={"sigma": "stress"},
+        state=LeftTensor(variables={"alpha": -sp.log(b[1, 1]), "sigma": b[0, 1]}),
+        plasticity=Bingham(yield_="yield"),
+        params={
+            "stress": Param(0.45, "sigma_xz/S", "[0, 1)", "imposed shear stress"),
+            "yield": Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress"),
+        },
+        observables={"rate": "dgamma_dt", "alpha": "alpha"},
+        doc="simple shear at an imposed stress: the shear rate it settles to",
     )

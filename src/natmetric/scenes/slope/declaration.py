@@ -34,13 +34,18 @@ PARAMS = {
     "t_end": Param(200.0, "tau0", "> 0", "end of the run"),
 }
 
-#: The committed kernel this declaration is derived into by the paper's route.
-COMMITTED_KERNEL = "slope_kernel"
-
 
 def committed_parameters(v: dict[str, float]) -> tuple[float, ...]:
     """The committed kernel's parameters for declared values: (body_force, yield_stress)."""
     return (v["forcing"] / v["h"], v["yield"])
+
+
+#: The committed kernel each declared scene here is derived into by the paper's route,
+#: and its parameters for declared values.
+COMMITTED = {
+    "slope": ("slope_kernel", committed_parameters),
+    "shaken_layer": ("slope_kernel", committed_parameters),
+}
 
 
 def scene(shaken: bool = False) -> Scene:

@@ -21,9 +21,8 @@ from natmetric.scenes.base import (
 from natmetric.scenes.slope.declaration import PARAMS
 from natmetric.scenes.slope.declaration import committed_parameters as _slope_parameters
 
-#: The committed kernel this declaration is derived into (with the same parameters as 2-D).
-COMMITTED_KERNEL = "slope3d_kernel"
-committed_parameters = _slope_parameters
+#: The committed kernel this declaration is derived into (with the 2-D slope's parameters).
+COMMITTED = {"slope3d": ("slope3d_kernel", _slope_parameters)}
 
 
 def scene() -> Scene:
