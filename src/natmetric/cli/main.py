@@ -1,15 +1,15 @@
 """The ``natmetric`` command line: a thin layer over the Python API.
 
-Commands:
+Commands of every scene (SCENE: a registered name, module:NAME or path/to/file.py:NAME):
   natmetric verify [--topic NAME ...] [--latex] [--brief] [--jobs N] [--list]
       run the derivation checks of derivations/ and print each by its paper label.
-  natmetric codegen [--check]
-      regenerate the generated kernels (or fail if the committed ones are stale).
-  natmetric derive slope [--json | --latex]
-      the slope's reduced system (eqs:1D) as derived by the symbolic core.
-  natmetric slope --h H --forcing F --yield Y [--t-star T] [--t-end T] [--cells N]
-                  [--cfl C] [--json] [--plot FILE]
-      integrate one slope-flow case and report the paper's observables.
+  natmetric codegen [--check] | natmetric codegen SCENE [--out DIR]
+      regenerate the committed kernels (or fail if they are stale); or write a scene's.
+  natmetric derive SCENE [--json | --latex]
+      the scene's law as derived, with every check it passed.
+  natmetric run SCENE --set NAME=VALUE ... [--t-end T] [--cells N] [--json]
+      integrate a scene and report its status, regime and observables.
+Each registered scene adds its own subcommands (slope, sweep, paper, slope3d, shear, ...).
 """
 
 from __future__ import annotations

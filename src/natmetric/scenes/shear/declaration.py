@@ -20,21 +20,33 @@ COMMITTED = {
 }
 
 
-def scene() -> Scene:
+YIELD = Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress")
+
+
+def _simple_shear(name: str, drive_rate, control: dict, **kw) -> Scene:
+    """r = (xi + gamma(t) zeta, zeta) in (alpha, sigma~), with d gamma/dt = ``drive_rate``
+    and ``control`` = {name: Param} beside the yield stress."""
     xi, zeta = sp.symbols("xi zeta", real=True)
     gamma = sp.Function("gamma")(time)
     b = left_tensor(2)
     return Scene(
-        name="shear",
+        name=name,
         labels=(xi, zeta),
         map=(xi + gamma * zeta, zeta),
-        drive={gamma: sp.Symbol("rate", real=True)},
+        drive={gamma: drive_rate},
         state=LeftTensor(variables={"alpha": -sp.log(b[1, 1]), "sigma": b[0, 1]}),
         plasticity=Bingham(yield_="yield"),
-        params={
-            "rate": Param(0.1, "1/tau0", ">= 0", "shear rate"),
-            "yield": Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress"),
-        },
+        params={**control, "yield": YIELD},
+        **kw,
+    )
+
+
+def scene() -> Scene:
+    """Simple shear at an imposed shear rate."""
+    return _simple_shear(
+        "shear",
+        sp.Symbol("rate", real=True),
+        {"rate": Param(0.1, "1/tau0", ">= 0", "shear rate")},
         observables={"sigma": "sigma", "alpha": "alpha", "n1": "b[0, 0] - b[1, 1]"},
         doc="steady simple shear at an imposed rate",
     )
@@ -42,21 +54,11 @@ def scene() -> Scene:
 
 def stress_scene() -> Scene:
     """Simple shear at an imposed shear stress sigma_xz/S = stress (creep)."""
-    xi, zeta = sp.symbols("xi zeta", real=True)
-    gamma = sp.Function("gamma")(time)
-    b = left_tensor(2)
-    return Scene(
-        name="shear_stress",
-        labels=(xi, zeta),
-        map=(xi + gamma * zeta, zeta),
-        drive={gamma: SOLVED},
+    return _simple_shear(
+        "shear_stress",
+        SOLVED,
+        {"stress": Param(0.45, "sigma_xz/S", "[0, 1)", "imposed shear stress")},
         held={"sigma": "stress"},
-        state=LeftTensor(variables={"alpha": -sp.log(b[1, 1]), "sigma": b[0, 1]}),
-        plasticity=Bingham(yield_="yield"),
-        params={
-            "stress": Param(0.45, "sigma_xz/S", "[0, 1)", "imposed shear stress"),
-            "yield": Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress"),
-        },
         observables={"rate": "dgamma_dt", "alpha": "alpha"},
         doc="simple shear at an imposed stress: the shear rate it settles to",
     )
