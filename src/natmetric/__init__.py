@@ -44,6 +44,7 @@ _LAZY = {
     "FreeSurface": ("natmetric.scenes.base", "FreeSurface"),
     "left_tensor": ("natmetric.scenes.base", "left_tensor"),
     "time": ("natmetric.scenes.base", "time"),
+    "SOLVED": ("natmetric.scenes.base", "SOLVED"),
     "derive": ("natmetric.scenes.law", "derive"),
     "run": ("natmetric.studies.run", "run"),
     "get_scene": ("natmetric.scenes.registry", "get_scene"),
