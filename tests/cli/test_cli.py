@@ -9,7 +9,7 @@ import pytest
 
 from natmetric.cli import main
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 # Every check the symbolic-core issue asks `natmetric verify` to list, by label.
 REQUIRED_LABELS = [
@@ -95,7 +95,7 @@ def test_console_script_is_installed():
 
 
 def test_run_prints_one_json_object_for_a_user_scene(capsys):
-    spec = f"{Path(__file__).parent.parent / 'examples' / 'planar_extension.py'}:scene"
+    spec = f"{Path(__file__).resolve().parents[2] / 'examples' / 'planar_extension.py'}:scene"
     args = ["run", spec, "--set", "rate=0.01", "--set", "yield=0.3", "--t-end", "300", "--json"]
     assert main(args) == 0
     out = json.loads(capsys.readouterr().out)
@@ -108,7 +108,7 @@ def test_run_prints_one_json_object_for_a_user_scene(capsys):
 
 
 def test_derive_prints_a_user_scene_and_its_checks(capsys):
-    spec = f"{Path(__file__).parent.parent / 'examples' / 'slope_expA.py'}:scene"
+    spec = f"{Path(__file__).resolve().parents[2] / 'examples' / 'slope_expA.py'}:scene"
     assert main(["derive", spec, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["fields"] == ["alpha", "sigma", "U"]

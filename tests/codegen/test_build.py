@@ -10,7 +10,7 @@ import natmetric
 from natmetric.cli import main
 from natmetric.codegen.build import build, cache_root, key
 
-EXAMPLES = Path(__file__).parent.parent / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def test_generated_user_code_goes_to_the_cache_keyed_by_the_declaration(example_scenes):

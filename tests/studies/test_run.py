@@ -34,7 +34,7 @@ def test_the_example_derives_the_same_closed_form(example_scenes):
     import importlib.util
     import pathlib
 
-    path = pathlib.Path(__file__).parent.parent / "examples" / "planar_extension.py"
+    path = pathlib.Path(__file__).resolve().parents[2] / "examples" / "planar_extension.py"
     spec = importlib.util.spec_from_file_location("planar_extension_example", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)

@@ -8,7 +8,7 @@ import natmetric as nm
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes import registry
 
-EXAMPLES = Path(__file__).parent.parent / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def test_a_scene_is_found_by_file_and_by_registered_name(example_scenes):
