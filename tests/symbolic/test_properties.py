@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
@@ -146,8 +146,7 @@ def test_eps_and_sigma_are_relabeling_invariant(state):
 @given(states())
 def test_delta_in_place_of_g_breaks_invariance(state):
     n, F, A, J = state
-    if np.allclose(J.T @ J, np.eye(n), atol=1e-2):
-        return  # an (almost) orthogonal relabeling preserves delta^ij too
+    assume(not np.allclose(J.T @ J, np.eye(n), atol=1e-2))  # orthogonal: delta^ij survives
     assert not sigma_invariant(broken_sigma(n), F, A, J)
 
 
@@ -199,16 +198,11 @@ def test_a_wrong_K_lets_the_determinant_drift(flow):
     n, F0, A0, W = flow
     # K = 1 relaxes toward g^ij without the volume correction: det drifts unless the
     # state already sits at g_nat = g.
-    A = A0
-    F = F0
-    if np.max(np.abs(F.T @ F @ A - np.eye(n))) < 0.05:
-        return
+    assume(np.max(np.abs(F0.T @ F0 @ A0 - np.eye(n))) >= 0.05)  # not already at rest
     assert not det_preserved(n, lambda F, A: 1.0, F0, A0, W)
     if n == 3:  # the other contraction equals (r3) in 2-D but not in 3-D
 
         def other(F, A):
             return n / np.trace(F.T @ F @ A)
 
-        if not det_preserved(n, other, F0, A0, W, tol=1e-6):
-            return
-        raise AssertionError("K = n/(g_ij g_nat^ij) should drift in 3-D")
+        assert not det_preserved(n, other, F0, A0, W, tol=1e-6)

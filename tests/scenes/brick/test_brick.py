@@ -43,8 +43,10 @@ def test_unified_equation_slips_with_hysteresis(runs):
 def test_brick_cli_json_and_bad_input(capsys):
     assert main(["brick", "--variant", "bingham", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
+    api = run_brick("bingham").summary()
     for key in ("slip_events", "x_final", "x_nat_final", "residual", "loop_area"):
-        assert key in data
+        assert data[key] == api[key], key
+    assert data["slip_events"] == 0 and data["x_nat_final"] > 0.3
     assert main(["brick", "--variant", "coulomb", "--mu-s", "-1"]) == 2
     with pytest.raises(NatmetricInputError, match="variant"):
         run_brick("sand")

@@ -24,3 +24,11 @@ def test_bench_quick_reports_every_peer(capsys):
     assert "pyclaw_cell_updates_per_s" in out
     assert out["mol_matched"]["error"] <= out["matched_kernel"]["error"]
     assert set(out["goals_met"]) == set(out["ratios"])
+    # the ratios are the kernel's speed over each peer's, from the reported figures
+    kernel = out["kernel_cell_updates_per_s"]
+    for peer in ("hand", "numpy"):
+        assert out["ratios"][f"kernel_vs_{peer}"] == pytest.approx(
+            kernel / out[f"{peer}_cell_updates_per_s"], rel=1e-12
+        )
+    matched = out["matched_kernel_cell_updates_per_s"] / out["mol_cell_updates_per_s"]
+    assert out["ratios"]["kernel_vs_mol"] == pytest.approx(matched, rel=1e-12)

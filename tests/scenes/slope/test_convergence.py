@@ -50,5 +50,7 @@ def test_elastic_exact_is_what_the_solver_converges_to():
 
 def test_the_elastic_error_falls_with_the_grid():
     points = elastic_points(cells=(20, 40, 80))
+    # first order at least: the exact solution has kinks (the fronts), which cap the
+    # second-order scheme at about 1.1-1.3 here
     for key, order in orders(points).items():
-        assert all(o is not None and o > 0.5 for o in order), (key, order)
+        assert all(o is not None and o > 0.9 for o in order), (key, order)

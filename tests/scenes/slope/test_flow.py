@@ -96,69 +96,64 @@ def test_fig_a2_residual_follows_the_fit_r(x):
 
 
 def test_runaway_regime_reports_cleanly_without_nan(capsys):
-    assert (
-        main(
-            [
-                "slope",
-                "--h",
-                "2",
-                "--forcing",
-                "1.2",
-                "--yield",
-                "0.3",
-                "--t-star",
-                "20",
-                "--t-end",
-                "30",
-                "--json",
-            ]
-        )
-        == 0
-    )
+    args = ["slope", "--h", "2", "--forcing", "1.2", "--yield", "0.3", "--t-star", "20",
+            "--t-end", "30", "--json"]  # fmt: skip
+    assert main(args) == 0
     out = capsys.readouterr().out.strip().splitlines()
-    assert len(out) == 1
+    assert len(out) == 1 and "NaN" not in out[0]
     data = json.loads(out[0])
-    assert data["regime"] == "runaway" and "NaN" not in out[0]
+    assert data["status"] == "ok" and data["regime"] == "runaway" and not data["flow_steady"]
 
 
-def test_cli_json_has_the_documented_fields(capsys):
-    assert (
-        main(
-            [
-                "slope",
-                "--h",
-                "1",
-                "--forcing",
-                "0.5",
-                "--yield",
-                "0.3",
-                "--t-star",
-                "20",
-                "--t-end",
-                "40",
-                "--cells",
-                "50",
-                "--json",
-            ]
-        )
-        == 0
-    )
+@pytest.mark.parametrize("forcing", [1.2, 3.0])
+def test_above_S_the_layer_keeps_accelerating_by_the_momentum_balance(forcing):
+    """d_t int U dzeta = rho G_x H/S - sigma~(0) (the momentum balance of (*u) with (BC2)):
+    the wall cannot hold more than about S, so the layer's momentum grows at about
+    forcing - 1 (the runaway regime is the run's own outcome, not only its input)."""
+    r = run_slope(SlopeCase(h=2, forcing=forcing, yield_=0.3, t_star=100, t_end=200),
+                  snapshot_times=(50.0,))  # fmt: skip
+    times = list(r.snapshot_times)
+    a, b = times.index(50.0), times.index(75.0)
+    growth = np.trapezoid(r.snapshots[b][2], r.zeta) - np.trapezoid(r.snapshots[a][2], r.zeta)
+    assert r.status == "ok" and not r.flow_steady
+    assert growth / 25.0 > 0.5 * (forcing - 1.0)
+    assert max(abs(r.snapshots[a][1][0]), abs(r.snapshots[b][1][0])) < 1.05  # sigma~ at the wall
+
+
+def test_cli_json_reports_the_runs_values(capsys):
+    """The JSON of `natmetric slope` is the Python API's summary of the same run, and the
+    steady fields are the generated closed forms (z2)-(z4)."""
+    args = ["slope", "--h", "1", "--forcing", "0.5", "--yield", "0.3", "--t-star", "20",
+            "--t-end", "40", "--cells", "50", "--json"]  # fmt: skip
+    assert main(args) == 0
     data = json.loads(capsys.readouterr().out)
-    for key in (
-        "alpha_max_forced",
-        "forced_steady",
-        "alpha_max_residual",
-        "residual_steady",
-        "yield_height",
-        "yield_height_steady",
-        "regime",
-        "cells",
-        "dt",
-        "steps",
-        "wall_seconds",
-    ):
-        assert key in data, key
-    assert data["cells"] == 50
+    case = SlopeCase(h=1, forcing=0.5, yield_=0.3, t_star=20, t_end=40, cells=50)
+    api = run_slope(case).summary()
+    for key in ("alpha_max_forced", "forced_steady", "alpha_max_residual", "residual_steady",
+                "yield_height", "regime", "cells", "dt", "steps"):  # fmt: skip
+        assert data[key] == api[key], key
+    zeta_y, z4 = steady_prediction(case)
+    assert data["yield_height_steady"] == zeta_y and data["alpha_max_steady"] == z4
+    assert z4 == pytest.approx(-0.5 * math.log(1 - 0.5**2), rel=1e-15)
+    # (z1)-(z3): sigma~ = forcing (1 - zeta/H), Eps = 2/sqrt(1 - sigma~^2) - 2 = (sigma_Y/S)^2
+    s_yield = math.sqrt(1 - 4 / (2 + 0.3**2) ** 2)
+    assert zeta_y == pytest.approx(1.0 * (1 - s_yield / 0.5), rel=1e-12)
+
+
+def test_the_switch_off_at_T_star_is_the_declared_slopes(example_scenes):
+    """The slope's own run and the declared slope run by the generic pipeline (its own
+    schedule code) switch gravity off at the same step: the residual alpha agrees to
+    roundoff (0.9 T* or one step late moves it by far more)."""
+    from natmetric.scenes.registry import get_scene
+    from natmetric.studies.run import run
+
+    for t_star in (50.0, 37.3):
+        ref = run_slope(SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=t_star, t_end=100))
+        vals = {"h": 2.0, "forcing": 0.6, "yield": 0.3, "t_star": t_star, "t_end": 100.0}
+        res = run(get_scene("slope"), vals)
+        assert res.steps == ref.steps
+        assert abs(res.observables["alpha_max_residual"] - ref.alpha_max_residual) < 1e-12
+        assert abs(res.observables["alpha_wall_forced"] - ref.alpha_wall_forced) < 1e-12
 
 
 @pytest.mark.parametrize(

@@ -57,7 +57,9 @@ def test_forcing_at_or_above_one_is_runaway_without_nan(forcing, capsys):
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "NaN" not in text and "Infinity" not in text
-    assert json.loads(text)["regime"] == "runaway"
+    data = json.loads(text)
+    # the run itself finds no steady flow: the surface keeps accelerating
+    assert data["status"] == "ok" and data["regime"] == "runaway" and not data["flow_steady"]
 
 
 @pytest.mark.parametrize("yield_", [0.0, 1e-6])

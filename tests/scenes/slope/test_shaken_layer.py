@@ -40,8 +40,10 @@ def test_energy_budget_closes_for_the_shaken_layer():
 
 
 def test_steady_slope_is_unchanged_by_the_schedule_machinery():
+    """omega = 0 is the tilted slope: its wall alpha is (z4), as without a sine schedule."""
     r = run_slope(SlopeCase(h=5, forcing=0.6, yield_=0.3, cells=100))
-    assert r.regime == "steady-yield" and r.alpha_max_steady is not None
+    assert r.regime == "steady-yield" and r.wall_steady
+    assert abs(r.alpha_wall_forced / r.alpha_max_steady - 1) < 5e-3  # -0.29 % at T* = 100
 
 
 def test_bad_omega_and_the_preset():

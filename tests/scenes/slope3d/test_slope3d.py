@@ -3,7 +3,6 @@ that catch wrong forms, the steady state against its derived polynomial, and the
 answers to section V A's conjecture."""
 
 import json
-import math
 
 import pytest
 import sympy as sp
@@ -86,7 +85,10 @@ def test_elastic_column_keeps_exactly_no_residual():
 def test_cli_slope3d_json_and_bad_input(capsys):
     assert main(["slope3d", "--h", "1", "--forcing", "0.5", "--yield", "0.3", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["status"] == "ok" and math.isfinite(out["n1_residual_wall"])
+    api = run_slope3d(SlopeCase(h=1, forcing=0.5, yield_=0.3)).summary()
+    assert out["status"] == "ok"
+    assert out["n1_residual_wall"] == api["n1_residual_wall"] > 0  # x = 1.67: alpha was made
+    assert out["n2_residual_wall"] == 0.0
     assert main(["slope3d", "--forcing", "0.5", "--yield", "1.2"]) == 2
     assert "--yield" in capsys.readouterr().err
     assert main(["slope3d", "--forcing", "0.5"]) == 2
