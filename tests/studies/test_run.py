@@ -89,3 +89,38 @@ def test_bad_run_settings_are_refused_by_name(example_scenes):
         nm.run(col, {}, cells=10**9)
     with pytest.raises(NatmetricInputError, match=r"h \(l0\) must be > 0"):
         nm.run(col, {"h": 0.0})
+
+
+def _oscillating(schedule):
+    xi, zeta = sp.symbols("xi zeta", real=True)
+    s = sp.Function("s")(nm.time)
+    b = nm.left_tensor(2)
+    return nm.Scene(
+        name="oscillating_extension",
+        labels=(xi, zeta),
+        map=(sp.exp(s) * xi, sp.exp(-s) * zeta),
+        drive={s: sp.Symbol("rate")},
+        params={"rate": nm.Param(0.2, "1/tau0", ">= 0"), "omega": nm.Param(0.5, "1/tau0", "> 0"),
+                "t_ramp": nm.Param(5.0, "tau0", "> 0"), "yield": nm.Param(0.3, "sigma_Y/S")},
+        schedule=schedule,
+        observables={"n1": b[0, 0] - b[1, 1]},
+    )  # fmt: skip
+
+
+def test_a_formula_schedule_is_the_built_in_one_when_it_says_the_same():
+    sine = nm.run(_oscillating(nm.Schedule("sine", omega="omega")), t_end=40)
+    formula = nm.run(_oscillating(nm.Schedule("formula", formula="sin(omega*t)")), t_end=40)
+    assert sine.status == formula.status == "ok"
+    assert formula.observables["n1"] == sine.observables["n1"] != 0
+
+
+def test_a_ramped_extension_settles_on_the_constant_rates_steady_state():
+    ramp = nm.Schedule("formula", formula="1 - exp(-t/t_ramp)")
+    res = nm.run(_oscillating(ramp), {"rate": 0.05}, t_end=300)
+    assert res.regime == "steady"
+    assert res.observables["n1"] == pytest.approx(_closed_form_n1(0.05, 0.3), abs=1e-8)
+
+
+def test_a_schedule_formula_with_unknown_names_is_refused():
+    with pytest.raises(NatmetricInputError, match="unknown name 'tau'"):
+        nm.run(_oscillating(nm.Schedule("formula", formula="exp(-t/tau)")), t_end=1)

@@ -87,8 +87,18 @@ def _integrator(spec: KernelSpec) -> list[str]:
     names = ("OK", "NON_FINITE", "RUNAWAY", "CFL_EXCEEDED", "CFL_LIMIT", "CHECK_EVERY")
     consts = [f"{n} = {getattr(problem, n)!r}" for n in names]
     body = template(richtmyer if has_gradients(spec) else rk4)
+    sched = template(schedules)
+    if spec.schedule_formula is not None:  # the scene's own f(t) in place of the NaN stub
+        py = PythonCodePrinter({"fully_qualified_modules": True, "standard": "python3"})
+        on_s = {sp.Symbol(a, real=True): sp.Symbol(f"s[{2 + k}]", real=True)
+                for k, a in enumerate(spec.schedule_args)}  # fmt: skip
+        code = py.doprint(spec.schedule_formula.xreplace(on_s))
+        stub = "    return math.nan  # the formula schedule"
+        if sched.count(stub) != 1:
+            raise ValueError("the schedules template lost its formula stub")
+        sched = [f"    return float({code})" if ln == stub else ln for ln in sched]
     return ["", "", "# --- the integrator (natmetric.numerics templates) ---", "", *consts,
-            "", *template(schedules), "", "", *body]  # fmt: skip
+            "", *sched, "", "", *body]  # fmt: skip
 
 
 def _interior(spec: KernelSpec) -> list[str]:

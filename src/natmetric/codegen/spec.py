@@ -43,6 +43,10 @@ class KernelSpec:
     #: observables (name, expression in the fields and parameters), printed as
     #: ``observables_numpy(fields..., params...)``
     observables: tuple[tuple[str, sp.Expr], ...] = ()
+    #: the scene's own forcing factor f(t): an expression in the symbol t and the
+    #: symbols ``schedule_args`` (read from the schedule's parameters s[2], s[3], ...)
+    schedule_formula: sp.Expr | None = None
+    schedule_args: tuple[str, ...] = ()
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -68,6 +72,9 @@ class KernelSpec:
         for name, expr in self.observables:
             h.update(name.encode())
             h.update(sp.srepr(expr).encode())
+        if self.schedule_formula is not None:
+            h.update(f"schedule{self.schedule_args}".encode())
+            h.update(sp.srepr(self.schedule_formula).encode())
         for name, args, expr, _ in self.closed_forms:
             h.update(f"{name}{args}".encode())
             h.update(sp.srepr(expr).encode())

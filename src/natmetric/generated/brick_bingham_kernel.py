@@ -91,8 +91,15 @@ CFL_LIMIT = 1.0
 CHECK_EVERY = 8
 
 #: step: on for t < s[0] (the slope's switch-off at T*); sine: sin(s[1] t) for
-#: t < s[0], 0 after (a layer shaken at angular frequency s[1]).
-SCHEDULES = ("step", "sine")
+#: t < s[0], 0 after (a layer shaken at angular frequency s[1]); formula: a scene's
+#: own f(t) for t < s[0], with its parameters from s[2] on.
+SCHEDULES = ("step", "sine", "formula")
+
+
+@njit(cache=True)
+def formula_schedule(t, s):
+    """A scene's own f(t), generated from its declaration (NaN for a scene without one)."""
+    return math.nan  # the formula schedule
 
 
 @njit(cache=True)
@@ -102,6 +109,8 @@ def schedule(kind, t, s):
         return 1.0 if t < s[0] else 0.0
     if kind == 1:
         return math.sin(s[1] * t) if t < s[0] else 0.0
+    if kind == 2:
+        return formula_schedule(t, s) if t < s[0] else 0.0
     return math.nan
 
 

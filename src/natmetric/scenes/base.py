@@ -160,22 +160,27 @@ class Law:
 class Schedule:
     """The factor f(t) on the forcing (imposed rates and body force).
 
-    ``kind``: "always" (f = 1), "step" (f = 1 for t < off, 0 after: a switch-off)
-    or "sine" (f = sin(omega t) for t < off); ``off`` and ``omega`` name
-    parameters (``off`` empty: never switched off).
+    ``kind``: "always" (f = 1), "step" (f = 1 for t < off, 0 after: a switch-off),
+    "sine" (f = sin(omega t) for t < off) or "formula" (f = ``formula`` for
+    t < off: an expression in :data:`time` and the parameters, e.g.
+    ``"1 - exp(-t/t_ramp)"``); ``off`` and ``omega`` name parameters (``off``
+    empty: never switched off).
     """
 
     kind: str = "always"
     off: str = ""
     omega: str = ""
+    formula: sp.Expr | str = ""
 
     def __post_init__(self) -> None:
-        if self.kind not in ("always", "step", "sine"):
+        if self.kind not in ("always", "step", "sine", "formula"):
             raise NatmetricInputError(
-                f"schedule kind must be 'always', 'step' or 'sine', got {self.kind!r}"
+                f"schedule kind must be 'always', 'step', 'sine' or 'formula', got {self.kind!r}"
             )
         if self.kind == "sine" and not self.omega:
             raise NatmetricInputError("a sine schedule needs omega (a parameter name)")
+        if (self.kind == "formula") != (self.formula != ""):
+            raise NatmetricInputError("a formula schedule needs its formula (and only it has one)")
 
 
 @dataclass(frozen=True)

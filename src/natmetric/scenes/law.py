@@ -597,6 +597,17 @@ def kernel_spec(derived: DerivedScene) -> KernelSpec:
         + "\n".join(f"{w}: {how}" for w, how in derived.checks)
     )
     init = derived.initial
+    formula = None
+    if scene.schedule.kind == "formula":
+        from natmetric.symbolic.geometry import T
+
+        formula = scene.formula(scene.schedule.formula, {"t": T}, "schedule formula")
+        extra = formula.free_symbols - {T, *P.values()}
+        if extra:
+            raise SceneDerivationError(
+                f"scene {scene.name}: the schedule formula uses {extra}, not t or a parameter"
+            )
+        formula = formula.xreplace({T: sp.Symbol("t", real=True)})
     return KernelSpec(
         scene.name,
         derived.fields,
@@ -606,6 +617,8 @@ def kernel_spec(derived: DerivedScene) -> KernelSpec:
         doc,
         initial=init,
         observables=tuple(derived.observables.items()),
+        schedule_formula=formula,
+        schedule_args=tuple(sym.name for sym in P.values()),
     )
 
 

@@ -148,13 +148,15 @@ def run(
 
 def _schedule(scene: Scene, k, vals: dict, dt: float):
     sch = scene.schedule
-    kind = {"always": "step", "step": "step", "sine": "sine"}[sch.kind]
+    kind = {"always": "step", "step": "step", "sine": "sine", "formula": "formula"}[sch.kind]
     off = vals[sch.off] if sch.off else math.inf
     if sch.kind == "always":
         off = math.inf
     t_off = round(off / dt) * dt if math.isfinite(off) else math.inf  # on the time grid
     omega = vals[sch.omega] if sch.omega else 0.0
-    return k.SCHEDULES.index(kind), np.array([t_off, omega]), off
+    # a formula reads the parameters from s[2] on, in the declaration's order
+    sched = np.array([t_off, omega, *(vals[n] for n in scene.params)])
+    return k.SCHEDULES.index(kind), sched, off
 
 
 def _run_ode(scene: Scene, k, vals: dict, p: tuple, t_end: float) -> SceneRun:
