@@ -382,7 +382,8 @@ def scratch_copy() -> Path:
     """The repository as the tests see it, in a temporary folder (timestamps kept)."""
     dst = Path(tempfile.mkdtemp(prefix="natmetric-mutate-"))
     ignore = shutil.ignore_patterns(".git", ".venv", ".pytest_cache", ".ruff_cache", "results")
-    for name in ("src", "tests", "examples", "README.md", "pyproject.toml"):
+    for name in ("src", "tests", "examples", "derivations", "tools", "README.md",
+                 "pyproject.toml"):  # fmt: skip
         src = ROOT / name
         if src.is_dir():
             shutil.copytree(src, dst / name, ignore=ignore, copy_function=shutil.copy2)
