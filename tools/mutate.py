@@ -218,8 +218,9 @@ MUTATIONS = (
         f"{GEN}/slope_kernel.py",
         "out[f] = (-3.0 * q[f, 0] + 4.0 * q[f, 1] - q[f, 2]) / (2.0 * dz)",
         "out[f] = (-3.0 * q[f, 0] + 4.0 * q[f, 1] - q[f, 2]) / dz",
-        "the wall closure's one-sided difference off by two",
-        ("tests/scenes/slope/test_convergence.py",),
+        "the boundary predictor's one-sided difference off by two (it reaches the results "
+        "only through nu at the boundary half cells)",
+        ("tests/scenes/slope/test_peers.py",),
     ),
     Mutation(
         "boundary-half-cell",
