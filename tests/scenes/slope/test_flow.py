@@ -241,3 +241,14 @@ def test_early_stopping_keeps_the_observables_and_saves_steps(kw):
         assert short.steps < full.steps
     else:
         assert short.steps == full.steps
+
+
+def test_the_steady_flow_lasts_until_T_star_and_stops_after():
+    """In steady yield flow the velocity profile at 0.97 T* is the one at 3T*/4 (the flow is
+    still driven), and a short while after T* the surface has slowed (gravity is off)."""
+    case = SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=100, t_end=110)
+    r = run_slope(case, snapshot_times=(97.0, 104.0))
+    times = list(r.snapshot_times)
+    steady, late, after = (r.snapshots[times.index(t)][2] for t in (75.0, 97.0, 104.0))
+    assert np.abs(late - steady).max() < 1e-3 * np.abs(steady).max()
+    assert after[-1] < 0.9 * steady[-1]
