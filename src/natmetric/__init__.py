@@ -41,6 +41,7 @@ _LAZY = {
     "Law": ("natmetric.scenes.base", "Law"),
     "Schedule": ("natmetric.scenes.base", "Schedule"),
     "FieldValue": ("natmetric.scenes.base", "FieldValue"),
+    "Condition": ("natmetric.scenes.base", "Condition"),
     "FreeSurface": ("natmetric.scenes.base", "FreeSurface"),
     "left_tensor": ("natmetric.scenes.base", "left_tensor"),
     "time": ("natmetric.scenes.base", "time"),

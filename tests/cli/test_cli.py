@@ -112,5 +112,5 @@ def test_derive_prints_a_user_scene_and_its_checks(capsys):
     assert main(["derive", spec, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["fields"] == ["alpha", "sigma", "U"]
-    assert out["boundary"] == [[0, "U", 0.0], [1, "sigma", 0.0]]
+    assert out["boundary"] == [["bottom", "U", "0.0"], ["top", "sigma", "0"]]
     assert any("chain rule" in what for what, _ in out["checks"])

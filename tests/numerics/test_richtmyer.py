@@ -15,11 +15,8 @@ def _run(alpha: float, cfl: float = 0.95, cells: int = 40, steps: int = 64):
     dz = 1.0 / cells
     q = np.zeros((3, cells + 1))
     q[0] = alpha
-    u_wall, sigma_top, zero = np.array([2]), np.array([1]), np.zeros(1)
     p = np.array([0.0, 0.3])
-    problem = ColumnProblem(
-        dz, cfl * dz, p, p, 0, np.array([math.inf, 0.0]), u_wall, zero, sigma_top, zero, 1e6
-    )
+    problem = ColumnProblem(dz, cfl * dz, p, p, 0, np.array([math.inf, 0.0]), 1e6)
     none = np.zeros(0, dtype=np.int64)
     rec = ColumnRecord(1, 0, np.zeros((2, steps + 1)), none, np.zeros((0, 3, cells + 1)), none,
                        np.zeros(0))  # fmt: skip

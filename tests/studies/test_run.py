@@ -4,6 +4,7 @@ the exp(A) column against `natmetric slope`, and the blow-up regime."""
 import json
 import math
 
+import numpy as np
 import pytest
 import sympy as sp
 from scipy.optimize import brentq
@@ -124,3 +125,26 @@ def test_a_ramped_extension_settles_on_the_constant_rates_steady_state():
 def test_a_schedule_formula_with_unknown_names_is_refused():
     with pytest.raises(NatmetricInputError, match="unknown name 'tau'"):
         nm.run(_oscillating(nm.Schedule("formula", formula="exp(-t/tau)")), t_end=1)
+
+
+def test_a_slip_condition_at_the_wall_is_generated_and_held(example_scenes):
+    """A Navier slip U = slip sigma~ at the wall in place of U = 0 (a condition that is not a
+    field value): with slip = 0 it is the no-slip run; with slip > 0 the wall node moves
+    at slip times the wall stress, which steady flow makes rho G_x H / S (z1)."""
+    base = example_scenes["slope_expA"]
+    slip = nm.Param(0.0, "l0/tau0 per S", ">= 0", "wall slip")
+    scene = type(base)(**{**base.__dict__, "name": "slope_expA_slip",
+                          "params": {**base.params, "slip": slip},
+                          "boundary": (nm.Condition("U - slip*sigma", at="bottom"),
+                                       nm.FreeSurface(at="top"))})  # fmt: skip
+    law = nm.derive(scene)
+    assert (0, "U", law.symbol("slip") * law.symbol("sigma")) in law.boundary
+    case = {"h": 2.0, "forcing": 0.6, "yield": 0.3, "t_star": 50.0, "t_end": 100.0}
+    no_slip = nm.run(base, case)
+    same = nm.run(scene, {**case, "slip": 0.0})
+    assert same.observables["alpha_max_residual"] == no_slip.observables["alpha_max_residual"]
+    slipping = nm.run(scene, {**case, "slip": 0.5})
+    k = int(np.argmin(np.abs(slipping.times - 37.5)))  # 3 T*/4: steady flow
+    U_wall, sigma_wall = slipping.samples[k, 2, 0], slipping.samples[k, 1, 0]
+    assert U_wall == pytest.approx(0.5 * sigma_wall, rel=1e-12)
+    assert sigma_wall == pytest.approx(0.6, rel=1e-3)

@@ -143,7 +143,7 @@ def _derive_scene(args: argparse.Namespace) -> int:
             "K": sp.sstr(law.K_form),
             "eps": sp.sstr(law.eps),
             "nu": sp.sstr(law.nu),
-            "boundary": [list(b) for b in law.boundary],
+            "boundary": [[("bottom", "top")[s], f, sp.sstr(v)] for s, f, v in law.boundary],
             "observables": {k: sp.sstr(v) for k, v in law.observables.items()},
             "checks": [list(c) for c in law.checks],
         }, indent=2))  # fmt: skip

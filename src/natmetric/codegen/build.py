@@ -74,7 +74,7 @@ def source(scene: Scene, spec_text: str = "") -> str:
         "DECLARATION_SHA256": scene.digest(),
         "NATMETRIC_VERSION": __version__,
         "COLUMN": derived.column,
-        "BOUNDARY": derived.boundary,
+        "BOUNDARY": tuple((side, f, str(e)) for side, f, e in derived.boundary),
         "STATE": derived.state,
         "OBSERVABLES": tuple(derived.observables),
     }

@@ -142,6 +142,28 @@ BUILT_IN_HEADER = (
 )
 
 
+def _apply_boundary(spec: KernelSpec, printer) -> list[str]:
+    """``apply_boundary(q, side, p)`` of a column spec: each side's fields from the others."""
+    if not has_gradients(spec):
+        return []
+    doc = [
+        '    """The boundary conditions: the fields held at the bottom node (side 0) or',
+        '    the top node (side 1), each from the other fields and the parameters."""',
+    ]
+    lines = ["", "", "@njit(cache=True)", "def apply_boundary(q, side, p):", *doc]
+    for side in (0, 1):
+        conds = [(f, sp.sympify(e)) for s, f, e in spec.boundary if s == side]
+        if not conds:
+            raise ValueError(f"{spec.name}: a column kernel needs a condition at side {side}")
+        lines.append("    if side == 0:" if side == 0 else "    else:")
+        need = {str(x) for x in set().union(*(e.free_symbols for _, e in conds))}
+        lines += [f"        {n} = q[{k}]" for k, n in enumerate(spec.fields) if n in need]
+        lines += [f"        {n} = p[{k}]" for k, n in enumerate(spec.params) if n in need]
+        lines += [f"        v{k} = {printer.doprint(e)}" for k, (_, e) in enumerate(conds)]
+        lines += [f"        q[{spec.fields.index(f)}] = v{k}" for k, (f, _) in enumerate(conds)]
+    return lines
+
+
 def render(
     spec: KernelSpec, regenerate: str = BUILT_IN_HEADER, constants: dict | None = None
 ) -> str:
@@ -199,6 +221,7 @@ def render(
     ]
     lines += [f"    out[{k}] = r[{k}]" for k in range(nf)]
     lines += _interior(spec)
+    lines += _apply_boundary(spec, py)
     lines += [
         "",
         "",

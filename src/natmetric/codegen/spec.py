@@ -43,6 +43,10 @@ class KernelSpec:
     #: observables (name, expression in the fields and parameters), printed as
     #: ``observables_numpy(fields..., params...)``
     observables: tuple[tuple[str, sp.Expr], ...] = ()
+    #: column scenes: (side, field, value expression in the fields and parameters): the
+    #: field held at the bottom node (side 0) or the top node (side 1), printed as
+    #: ``apply_boundary(q, side, p)``
+    boundary: tuple[tuple[int, str, sp.Expr], ...] = ()
     #: the scene's own forcing factor f(t): an expression in the symbol t and the
     #: symbols ``schedule_args`` (read from the schedule's parameters s[2], s[3], ...)
     schedule_formula: sp.Expr | None = None
@@ -72,6 +76,9 @@ class KernelSpec:
         for name, expr in self.observables:
             h.update(name.encode())
             h.update(sp.srepr(expr).encode())
+        for side, name, expr in self.boundary:
+            h.update(f"bc{side}{name}".encode())
+            h.update(sp.srepr(sp.sympify(expr)).encode())
         if self.schedule_formula is not None:
             h.update(f"schedule{self.schedule_args}".encode())
             h.update(sp.srepr(self.schedule_formula).encode())

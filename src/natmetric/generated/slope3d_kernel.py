@@ -3,7 +3,7 @@
 Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
 Source: natmetric.scenes.slope3d.model.kernel_spec.
-Symbolic input sha256: 6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c
+Symbolic input sha256: aa37cd12231fcabd6a96dbfde5ad05108172a104daa5feec84eb7264c1aee6ca
 Generator version: 3
 
 The 3-D slope r = (xi + X(zeta, t), eta, zeta) with the five-parameter det-1
@@ -26,7 +26,7 @@ NAME = 'slope3d'
 FIELDS = ('bxx', 'byy', 'bzz', 'bxy', 'bxz', 'byz', 'U')
 PARAMS = ('body_force', 'yield_stress')
 INITIAL = (1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0)
-SOURCE_SHA256 = '6488cbb5f7bbba953b2f68fce84e1eabb40804dbf123651b36d6a83325ff481c'
+SOURCE_SHA256 = 'aa37cd12231fcabd6a96dbfde5ad05108172a104daa5feec84eb7264c1aee6ca'
 
 
 @njit(cache=True)
@@ -104,6 +104,18 @@ def interior(q, half, new, dz, dt, p):
         n_bxz[j] = q_bxz[j] + dt * r[4]
         n_byz[j] = q_byz[j] + dt * r[5]
         n_U[j] = q_U[j] + dt * r[6]
+
+
+@njit(cache=True)
+def apply_boundary(q, side, p):
+    """The boundary conditions: the fields held at the bottom node (side 0) or
+    the top node (side 1), each from the other fields and the parameters."""
+    if side == 0:
+        v0 = 0.0
+        q[6] = v0
+    else:
+        v0 = 0.0
+        q[4] = v0
 
 
 @njit(cache=True)
@@ -226,16 +238,6 @@ def one_sided(q, j, side, dz, out):
 
 
 @njit(cache=True)
-def dirichlet(q, pr):
-    """The fields held fixed at the bottom node and at the top node."""
-    nn = q.shape[1]
-    for k in range(pr.lo_fields.shape[0]):
-        q[pr.lo_fields[k], 0] = pr.lo_values[k]
-    for k in range(pr.hi_fields.shape[0]):
-        q[pr.hi_fields[k], nn - 1] = pr.hi_values[k]
-
-
-@njit(cache=True)
 def richtmyer_step(q, work, pr, p):
     """One step in place: interior stages, boundary half cells, Dirichlet values."""
     half, new, buf = work
@@ -251,9 +253,7 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             qt[f] = q[f, j] + 0.5 * dt * r[f]
-        fixed, values = (pr.lo_fields, pr.lo_values) if side == 0 else (pr.hi_fields, pr.hi_values)
-        for k in range(fixed.shape[0]):
-            qt[fixed[k]] = values[k]
+        apply_boundary(qt, side, p)
         hj = 0 if side == 0 else nn - 2
         sign = 1.0 if side == 0 else -1.0
         for f in range(nf):
@@ -262,7 +262,8 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             new[f, j] = q[f, j] + dt * r[f]
-    dirichlet(new, pr)
+    apply_boundary(new[:, 0], 0, p)
+    apply_boundary(new[:, nn - 1], 1, p)
     for f in range(nf):
         for j in range(nn):
             q[f, j] = new[f, j]
@@ -317,7 +318,8 @@ def integrate_column(q, pr, n0, n_steps, rec):
     p_on, p_off, dz, dt = pr.p_on, pr.p_off, pr.dz, pr.dt
     p = np.zeros(p_on.shape[0])
     p_prev = np.full(p_on.shape[0], np.nan)
-    dirichlet(q, pr)
+    apply_boundary(q[:, 0], 0, p_on)
+    apply_boundary(q[:, nn - 1], 1, p_on)
     for n in range(n_steps + 1):
         if n % CHECK_EVERY == 0 or n == n_steps:
             status = column_check(q, pr.limit)

@@ -22,6 +22,11 @@ def interior(q, half, new, dz, dt, p):
     _generated_only("interior")
 
 
+def apply_boundary(q, side, p):
+    """Set the fields the boundary conditions fix at the bottom (side 0) or top node q."""
+    _generated_only("apply_boundary")
+
+
 def wave_speed(q, p):
     """The largest characteristic speed at a node (the Courant check)."""
     _generated_only("wave_speed")

@@ -23,16 +23,15 @@ CHECK_EVERY = 8
 
 ColumnProblem = namedtuple(
     "ColumnProblem",
-    "dz dt p_on p_off schedule sched lo_fields lo_values hi_fields hi_values limit",
+    "dz dt p_on p_off schedule sched limit",
 )
 ColumnProblem.__doc__ = """What a column run holds fixed.
 
 dz, dt: node spacing and time step; p_on, p_off: kernel parameters with the
 forcing fully on and off, each step using p_off + f(t) (p_on - p_off);
 schedule: the index of f in the generated module's SCHEDULES, sched its
-parameters; lo_fields/lo_values and hi_fields/hi_values: the fields held fixed
-at zeta = 0 and at the top (Dirichlet; int64 and float arrays); limit: a field
-beyond it is a runaway.
+parameters; limit: a field beyond it is a runaway.  The boundary conditions are
+the generated module's own (``apply_boundary``).
 """
 
 ColumnRecord = namedtuple(

@@ -14,9 +14,10 @@ Boundary nodes (the documented treatment): the half-cell next to each end is
 used in place of the missing midpoint.  A predictor
 q~_b = q_b + dt/2 R(q_b, D q_b) with the second-order one-sided difference D,
 then q_b <- q_b + dt R((q~_b + q_{b+-1/2})/2, +-(q_{b+-1/2} - q~_b)/(dz/2)).
-Dirichlet conditions (for the slope: U = 0 at zeta = 0 (BC1), sigma~ = 0 at
-zeta = H (BC2)) are imposed on the predictor and after every step; the other
-fields at the ends follow from the kernel.  Tested by the steady state (z1),
+The boundary conditions, the generated ``apply_boundary(q, side, p)`` (for the
+slope: U = 0 at zeta = 0 (BC1), sigma~ = 0 at zeta = H (BC2); any field given
+by the others, such as a slip law), are imposed on the predictor and after
+every step; the other fields at the ends follow from the kernel.  Tested by the steady state (z1),
 (z3) and by resolution convergence.
 
 Stops cleanly, never returning NaN: a non-finite value, a field beyond the
@@ -32,7 +33,13 @@ from __future__ import annotations
 import numpy as np
 
 from natmetric.jit import njit
-from natmetric.numerics.kernel_interface import budget_into, interior, rates_into, wave_speed
+from natmetric.numerics.kernel_interface import (
+    apply_boundary,
+    budget_into,
+    interior,
+    rates_into,
+    wave_speed,
+)
 from natmetric.numerics.problem import (
     CFL_EXCEEDED,
     CFL_LIMIT,
@@ -72,16 +79,6 @@ def one_sided(q, j, side, dz, out):
 
 
 @njit(cache=True)
-def dirichlet(q, pr):
-    """The fields held fixed at the bottom node and at the top node."""
-    nn = q.shape[1]
-    for k in range(pr.lo_fields.shape[0]):
-        q[pr.lo_fields[k], 0] = pr.lo_values[k]
-    for k in range(pr.hi_fields.shape[0]):
-        q[pr.hi_fields[k], nn - 1] = pr.hi_values[k]
-
-
-@njit(cache=True)
 def richtmyer_step(q, work, pr, p):
     """One step in place: interior stages, boundary half cells, Dirichlet values."""
     half, new, buf = work
@@ -97,9 +94,7 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             qt[f] = q[f, j] + 0.5 * dt * r[f]
-        fixed, values = (pr.lo_fields, pr.lo_values) if side == 0 else (pr.hi_fields, pr.hi_values)
-        for k in range(fixed.shape[0]):
-            qt[fixed[k]] = values[k]
+        apply_boundary(qt, side, p)
         hj = 0 if side == 0 else nn - 2
         sign = 1.0 if side == 0 else -1.0
         for f in range(nf):
@@ -108,7 +103,8 @@ def richtmyer_step(q, work, pr, p):
         rates_into(mid, dq, p, r)
         for f in range(nf):
             new[f, j] = q[f, j] + dt * r[f]
-    dirichlet(new, pr)
+    apply_boundary(new[:, 0], 0, p)
+    apply_boundary(new[:, nn - 1], 1, p)
     for f in range(nf):
         for j in range(nn):
             q[f, j] = new[f, j]
@@ -163,7 +159,8 @@ def integrate_column(q, pr, n0, n_steps, rec):
     p_on, p_off, dz, dt = pr.p_on, pr.p_off, pr.dz, pr.dt
     p = np.zeros(p_on.shape[0])
     p_prev = np.full(p_on.shape[0], np.nan)
-    dirichlet(q, pr)
+    apply_boundary(q[:, 0], 0, p_on)
+    apply_boundary(q[:, nn - 1], 1, p_on)
     for n in range(n_steps + 1):
         if n % CHECK_EVERY == 0 or n == n_steps:
             status = column_check(q, pr.limit)

@@ -194,6 +194,19 @@ class FieldValue:
 
 
 @dataclass(frozen=True)
+class Condition:
+    """Boundary condition: ``expr`` = 0 at ``at`` ("bottom" or "top"), a formula in the
+    fields, b[i, j] and the parameters; it is solved for ``solve_for`` (default: the
+    first field, in field order, in which it is linear with a constant coefficient,
+    else with any nonzero one), for example a Navier slip
+    ``Condition("U - slip*sigma", at="bottom")``."""
+
+    expr: sp.Expr | str
+    at: str = "bottom"
+    solve_for: str = ""
+
+
+@dataclass(frozen=True)
 class FreeSurface:
     """Boundary condition (BC.TensorP): P^ij n_j = 0 on the surface at ``at``; natmetric
     derives the conditions on the fields (for the slope: sigma_xz = 0)."""
@@ -243,7 +256,8 @@ class Scene:
     depth:
         The parameter giving the column height H / l0 (column scenes).
     boundary:
-        :class:`FieldValue` and :class:`FreeSurface` conditions (column scenes).
+        :class:`FieldValue`, :class:`Condition` and :class:`FreeSurface` conditions
+        (column scenes); each is solved for one field at its boundary node.
     initial:
         State-variable values at t = 0 (default: rest, b = 1, velocities 0).
     observables:
@@ -263,7 +277,7 @@ class Scene:
     plasticity: Bingham | Law = field(default_factory=Bingham)
     schedule: Schedule = field(default_factory=Schedule)
     depth: str = ""
-    boundary: tuple[FieldValue | FreeSurface, ...] = ()
+    boundary: tuple[FieldValue | Condition | FreeSurface, ...] = ()
     initial: Mapping[str, float] = field(default_factory=dict)
     observables: Mapping[str, sp.Expr | str] = field(default_factory=dict)
     held: Mapping[str, str] = field(default_factory=dict)

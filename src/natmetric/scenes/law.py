@@ -44,6 +44,7 @@ from natmetric.codegen.spec import KernelSpec
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.base import (
     SOLVED,
+    Condition,
     FieldValue,
     FreeSurface,
     NaturalMetricFamily,
@@ -76,7 +77,8 @@ class DerivedScene:
     d_t of each field, in the field symbols, their d/dzeta (``d_<name>``), the
     symbols nu and K, the parameters and ``drive_factor``; ``b``: the left tensor
     in the state variables; ``eps``, ``K_form``: (e5) and (r3) in them;
-    ``boundary``: (side, field, value) with side 0 at zeta = 0 and 1 at the top;
+    ``boundary``: (side, field, value expression) with side 0 at zeta = 0 and 1 at
+    the top;
     ``checks``: (what, how it was decided) for every identity used.
     """
 
@@ -90,7 +92,7 @@ class DerivedScene:
     nu: sp.Expr
     reduced: bool
     velocity_gradient: sp.Matrix
-    boundary: tuple[tuple[int, str, float], ...]
+    boundary: tuple[tuple[int, str, sp.Expr], ...]
     initial: tuple[float, ...]
     observables: dict[str, sp.Expr]
     checks: tuple[tuple[str, str], ...] = field(default=())
@@ -476,13 +478,37 @@ def _jets_of(expr: sp.Expr, moved) -> list:
     return sorted(found, key=sp.default_sort_key)
 
 
+def _solve_condition(scene, side: int, expr: sp.Expr, fields, solve_for: str, what: str):
+    """(side, field, value expression): ``expr`` = 0 solved for one field, linearly."""
+    syms = [sp.Symbol(f, real=True) for f in fields]
+    order = [sp.Symbol(solve_for, real=True)] if solve_for else syms
+    if solve_for and solve_for not in fields:
+        raise SceneDerivationError(
+            f"scene {scene.name}: {what}: solve_for {solve_for!r}; fields: {', '.join(fields)}"
+        )
+    linear = []
+    for f in order:
+        if not expr.has(f):
+            continue
+        coef = sp.cancel(sp.diff(expr, f))
+        if not coef.has(f) and coef != 0:
+            linear.append((not coef.is_number, f, coef))  # constant coefficients first
+    if linear:
+        _, f, coef = min(linear, key=lambda c: c[0])
+        return side, str(f), sp.cancel(-expr.subs(f, 0) / coef)
+    raise SceneDerivationError(
+        f"scene {scene.name}: {what}: {expr} = 0 is linear in no field (solve_for one)"
+    )
+
+
 def _boundary(scene, geom, state, names, checks):
-    """Step 6 of the module docstring: (side, field, value) for each condition; ``state``
-    = (F^-1, b in the state variables, the state functions), ``names`` = (the moved map
-    functions, the field names, the map from functions to plain symbols)."""
+    """Step 6 of the module docstring: (side, field, value expression) for each condition;
+    ``state`` = (F^-1, b in the state variables, the state functions), ``names`` = (the
+    moved map functions, the field names, the map from functions to plain symbols)."""
     F_inv, b_of, state_f = state
     moved, fields, plain_f = names
-    out: list[tuple[int, str, float]] = []
+    out: list[tuple[int, str, sp.Expr]] = []
+    known = {"b": b_of, **{f: sp.Symbol(f, real=True) for f in fields}}
     for bc in scene.boundary:
         side = {"bottom": 0, "top": 1}.get(bc.at)
         if side is None:
@@ -492,7 +518,13 @@ def _boundary(scene, geom, state, names, checks):
                 raise SceneDerivationError(
                     f"scene {scene.name}: boundary field {bc.field!r}; fields: {', '.join(fields)}"
                 )
-            out.append((side, bc.field, float(bc.value)))
+            out.append((side, bc.field, sp.Float(bc.value)))
+            continue
+        if isinstance(bc, Condition):
+            expr = scene.formula(bc.expr, known, f"boundary condition at the {bc.at}")
+            out.append(_solve_condition(scene, side, expr, fields, bc.solve_for,
+                                        f"the condition at the {bc.at}"))  # fmt: skip
+            checks.append((f"at the {bc.at}: {out[-1][1]} = {out[-1][2]}", "solved (linear)"))
             continue
         if not isinstance(bc, FreeSurface):
             raise SceneDerivationError(f"scene {scene.name}: unknown boundary condition {bc!r}")
@@ -514,25 +546,22 @@ def _boundary(scene, geom, state, names, checks):
             for a in sorted(plain_f, key=lambda a: -sp.count_ops(a)):
                 comp = comp.subs(a, plain_f[a])
             comp = sp.cancel(comp)
-            syms = [sp.Symbol(f, real=True) for f in fields if comp.has(sp.Symbol(f, real=True))]
-            if len(syms) != 1 or sp.diff(comp, syms[0], 2) != 0:
-                raise SceneDerivationError(
-                    f"scene {scene.name}: the free-surface condition {comp} = 0 does not fix "
-                    "one field at a constant, which is what the column integrator imposes"
-                )
-            coef = sp.diff(comp, syms[0])
-            value = -comp.subs(syms[0], 0) / coef
-            if not value.is_number or coef.free_symbols:
-                raise SceneDerivationError(
-                    f"scene {scene.name}: the free-surface condition {comp} = 0 does not fix "
-                    "one field at a constant"
-                )
-            out.append((side, str(syms[0]), float(value)))
-            checks.append((f"(BC.TensorP) at the {bc.at}: {syms[0]} = {float(value)}", "derived"))
+            if comp == 0:
+                continue
+            out.append(_solve_condition(scene, side, comp, fields, "",
+                                        "the free-surface condition (BC.TensorP)"))  # fmt: skip
+            checks.append((f"(BC.TensorP) at the {bc.at}: {out[-1][1]} = {out[-1][2]}",
+                           "derived"))  # fmt: skip
     for side in (0, 1):
-        if scene.depends_on and not any(s == side for s, _, _ in out):
+        at_side = [f for s, f, _ in out if s == side]
+        if scene.depends_on and not at_side:
             raise SceneDerivationError(
                 f"scene {scene.name}: the column needs a boundary condition at the "
+                f"{('bottom', 'top')[side]}"
+            )
+        if len(set(at_side)) != len(at_side):
+            raise SceneDerivationError(
+                f"scene {scene.name}: two conditions fix the same field at the "
                 f"{('bottom', 'top')[side]}"
             )
     return tuple(out)
@@ -617,6 +646,7 @@ def kernel_spec(derived: DerivedScene) -> KernelSpec:
         doc,
         initial=init,
         observables=tuple(derived.observables.items()),
+        boundary=derived.boundary,
         schedule_formula=formula,
         schedule_args=tuple(sym.name for sym in P.values()),
     )

@@ -212,11 +212,7 @@ def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple
         )
     dt = t_end / n_steps
     kind, sched, t_off = _schedule(scene, k, vals, dt)
-    sides = [[(k.FIELDS.index(f), float(v)) for s, f, v in k.BOUNDARY if s == side]
-             for side in (0, 1)]  # fmt: skip
-    lo, hi = (np.array([f for f, _ in c], dtype=np.int64) for c in sides)
-    lo_v, hi_v = (np.array([v for _, v in c], dtype=float) for c in sides)
-    problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, lo, lo_v, hi, hi_v, RUNAWAY_LIMIT)
+    problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, RUNAWAY_LIMIT)
     every = max(1, round(SAMPLE_INTERVAL / dt))
     n_samples = n_steps // every + 1
     samples = np.full((n_samples, nf, cells + 1), np.nan)

@@ -149,28 +149,27 @@ def _flag(name: str) -> str:
 
 @dataclass(frozen=True)
 class Column:
-    """A generated column kernel (the 2-D or the 3-D slope) with its forcing schedule and
-    boundary fields: U = 0 at the wall (BC1) and the shear stress zero at the free
-    surface (BC2).  The module's ``integrate_column`` is compiled once and cached on
-    disk by numba, so a new process only loads it."""
+    """A generated column kernel (the 2-D or the 3-D slope) with its forcing schedule; its
+    boundary conditions are the kernel's own (U = 0 at the wall (BC1), the shear stress
+    zero at the free surface (BC2)).  The module's ``integrate_column`` is compiled once
+    and cached on disk by numba, so a new process only loads it."""
 
     kernel: object  # the generated module
     schedule: int  # index into the module's SCHEDULES
     kinds: np.ndarray
-    wall_field: int
-    surface_field: int
+    wall_field: int  # U, whose value at the surface is sampled
 
 
 @cache
-def column(schedule: str = "step", module: str = "slope_kernel", shear: str = "sigma") -> Column:
+def column(schedule: str = "step", module: str = "slope_kernel") -> Column:
     """The generated ``module`` for a forcing schedule ("step": on until T*; "sine":
     sin(omega t) until T*), its integrator compiled (or loaded from numba's cache)
-    here once; ``shear`` names the field that vanishes at the free surface."""
+    here once."""
     import importlib
 
     k = importlib.import_module(f"natmetric.generated.{module}")
     kinds = np.array([1 if kind == "rate" else 0 for kind in k.BUDGET_KINDS], dtype=np.int64)
-    col = Column(k, k.SCHEDULES.index(schedule), kinds, k.FIELDS.index("U"), k.FIELDS.index(shear))
+    col = Column(k, k.SCHEDULES.index(schedule), kinds, k.FIELDS.index("U"))
     # a tiny run compiles everything, so that wall_seconds measures integration only
     nf = len(k.FIELDS)
     _call(
@@ -195,10 +194,7 @@ def _call(col: Column, q, fixed: tuple, window: tuple[int, int], rec: ColumnReco
     """Steps n0 .. n0 + n_steps (``window``) with the slope's boundary conditions (see
     :class:`Column`); ``fixed`` = (dz, dt, p_on, p_off, sched).  Returns (status, done)."""
     dz, dt, p_on, p_off, sched = fixed
-    wall, surface, zero = np.array([col.wall_field]), np.array([col.surface_field]), np.zeros(1)
-    problem = ColumnProblem(
-        dz, dt, p_on, p_off, col.schedule, sched, wall, zero, surface, zero, RUNAWAY_LIMIT
-    )
+    problem = ColumnProblem(dz, dt, p_on, p_off, col.schedule, sched, RUNAWAY_LIMIT)
     return col.kernel.integrate_column(q, problem, window[0], window[1], rec)
 
 

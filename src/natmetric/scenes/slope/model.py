@@ -221,6 +221,7 @@ def kernel_spec() -> KernelSpec:
         doc,
         budget=budget,
         closed_forms=closed,
+        boundary=((0, "U", sp.Float(0.0)), (1, "sigma", sp.Float(0.0))),  # (BC1), (BC2)
     )
 
 

@@ -116,7 +116,7 @@ class Slope3DResult:
 
 def run_slope3d(case: SlopeCase, compare_2d: bool = True) -> Slope3DResult:
     """Integrate the 3-D slope for ``case``; with ``compare_2d`` also the 2-D slope."""
-    col = column("sine" if case.omega > 0 else "step", "slope3d_kernel", "bxz")
+    col = column("sine" if case.omega > 0 else "step", "slope3d_kernel")
     times = tuple(np.arange(0.0, case.t_end + 1e-9, SNAPSHOT_INTERVAL))
     run = integrate_column(case, col, times)
     t, snaps = run.snapshot_times, run.snapshots

@@ -200,6 +200,7 @@ def kernel_spec() -> KernelSpec:
         doc,
         budget=budget,
         initial=(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0),
+        boundary=((0, "U", sp.Float(0.0)), (1, "bxz", sp.Float(0.0))),  # (BC1), (BC2)
     )
 
 
