@@ -1,6 +1,6 @@
 """The paper's dimensional symbols, shared by every derivation and scene.
 
-Names follow the paper and shared/DESIGN.md: S (shear modulus), rho (density),
+Names follow the paper: S (shear modulus), rho (density),
 eta_p (the plastic viscosity of (*3)), sigma_Y (yield stress), G_x = G sin theta
 (streamwise gravity, (Gravity)), p (the pressure p~ of (d6)), tau = 1/nu.
 """

@@ -191,8 +191,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"{key:>8}: {'n/a' if v is None else f'{v:.3g}'} cell updates/s")
     print(f"parallel efficiency (2 cores vs 1): {result['parallel_efficiency']:.3f}")
     for name, ratio in result["ratios"].items():
-        met = result["goals_met"][name]
-        print(f"{name:>20}: {'n/a' if ratio is None else f'{ratio:.3g}'}  (goal met: {met})")
+        print(f"{name:>20}: {'n/a' if ratio is None else f'{ratio:.3g}'}")
     return 0
 
 

@@ -124,7 +124,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     report["fig_a1"] = {
         "cases in the box": len(box),
         "wall alpha and surface U steady in T*/2..3T*/4": len(wall),
-        "of these, within 1% of (z4) (issue bound)": sum(
+        "of these, wall alpha within 1% of (z4)": sum(
             abs(r["wall_deviation"]) < 0.01 for r in wall
         ),
         "worst wall deviation": worst_wall and worst_wall["wall_deviation"],
@@ -152,7 +152,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
     near = [r for r in a2 if 1.0 < r["x"] < 1.1 - 1e-9]
     report["fig_a2"] = {
         "cases with 1.1 <= x <= 1.3": len(core),
-        "max |deviation from (*r)| there (issue bound 0.04)": max(
+        "max |deviation from (*r)| there": max(
             (abs(r["scaled"] - r["fit"]) for r in core), default=None
         ),
         "cases with 1 < x < 1.1": len(near),
