@@ -221,6 +221,23 @@ def warm(schedules: tuple[str, ...] = ("step",)) -> None:
         column(name)
 
 
+def worker_context():
+    """The way local workers are started: forked from a clean server process.
+
+    Forking the sweep's own process (the default on Linux) copies whatever locks
+    its other threads hold at that moment; a pool rebuilt after a worker died can
+    then hang at start.  The fork server is single-threaded and has natmetric's
+    modules loaded, so workers still start in a fraction of a second (the kernels
+    come from numba's disk cache)."""
+    import multiprocessing
+
+    if "forkserver" not in multiprocessing.get_all_start_methods():  # pragma: no cover
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["natmetric.scenes.slope.sweep"])
+    return ctx
+
+
 #: seconds to wait for a Dask scheduler before giving up
 CONNECT_TIMEOUT = 10
 
@@ -236,7 +253,12 @@ def _local(todo, jobs, settle, write, retries):
 
     remaining = {case_key(c): c for c in todo}
     for attempt in range(retries + 1):
-        pool = ProcessPoolExecutor(max_workers=jobs, initializer=warm, initargs=(_schedules(todo),))
+        pool = ProcessPoolExecutor(
+            max_workers=jobs,
+            mp_context=worker_context(),
+            initializer=warm,
+            initargs=(_schedules(todo),),
+        )
         broken = False
         try:
             futures = {pool.submit(run_row, c, settle): k for k, c in remaining.items()}
