@@ -12,6 +12,7 @@ SCENE --out DIR``).
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import importlib.util
 import os
@@ -78,7 +79,7 @@ def source(scene: Scene, spec_text: str = "") -> str:
         "STATE": derived.state,
         "OBSERVABLES": tuple(derived.observables),
     }
-    spec = type(spec)(**{**spec.__dict__, "source": f"the declared scene {scene.name}"})
+    spec = dataclasses.replace(spec, source=f"the declared scene {scene.name}")
     return render(spec, regenerate=how, constants=constants)
 
 

@@ -9,6 +9,7 @@ the on-disk cache of a generated integrator can name their types.
 
 from __future__ import annotations
 
+import math
 from collections import namedtuple
 
 OK, NON_FINITE, RUNAWAY, CFL_EXCEEDED = 0, 1, 2, 3
@@ -20,6 +21,13 @@ CFL_LIMIT = 1.0
 #: (each costs as much as a third of a step; an instability or a NaN that starts
 #: between two checks is caught at the next, a few steps later, before any output).
 CHECK_EVERY = 8
+
+
+def time_grid(t_end: float, dt_max: float) -> tuple[float, int]:
+    """(dt, steps): the fewest equal steps of at most ``dt_max`` that end exactly at t_end."""
+    n_steps = max(1, math.ceil(t_end / dt_max - 1e-9))
+    return t_end / n_steps, n_steps
+
 
 ColumnProblem = namedtuple(
     "ColumnProblem",

@@ -54,7 +54,7 @@ from natmetric.scenes.base import (
 from natmetric.symbolic.algebra import adjugate_plain, compare, det_plain, jet_symbols, random_point
 from natmetric.symbolic.constitutive import K_r3, relaxation_rate, strain_energy
 from natmetric.symbolic.constitutive import stress as stress_d6
-from natmetric.symbolic.geometry import CARTESIAN_NAMES, LagrangianMap
+from natmetric.symbolic.geometry import CARTESIAN_NAMES, LagrangianMap, T
 from natmetric.symbolic.momentum import free_surface_residual, momentum_residual, project_on_basis
 from natmetric.symbolic.natural_metric import NaturalMetric
 
@@ -122,28 +122,17 @@ def _require(verdict, what: str, checks: list) -> None:
 
 def _independent_of(expr, atoms, what: str, checks: list, scene: str):
     """``expr`` (scalar or matrix) with ``atoms`` set to 0, after checking numerically
-    that it does not depend on them."""
-    atoms = [a for a in atoms]
+    that it does not depend on them (:func:`_depends`)."""
+    atoms = list(atoms)
     if not atoms:
         return expr
     items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    jets = jet_symbols(items + atoms)
-    plain = [sp.sympify(e).xreplace(jets) for e in items]
-    dsyms = [jets.get(a, a) for a in atoms]
-    derivs = [sp.diff(e, d) for e in plain for d in dsyms]
-    syms = sorted(
-        set().union(*(e.free_symbols for e in plain)) | set(dsyms), key=sp.default_sort_key
-    )
-    rng = random.Random(5)
-    for _ in range(3):
-        pt = random_point(syms, rng, 0.1, 0.9)
-        for dv in derivs:
-            if abs(complex(dv.evalf(30, subs=pt))) > 1e-18 * (1 + 0):
-                names = ", ".join(sp.sstr(a) for a in atoms)
-                raise SceneDerivationError(
-                    f"scene {scene}: {what} depends on {names}, which grow without bound "
-                    "(they must drop out)"
-                )
+    if any(_depends(sp.sympify(e), a) for e in items for a in atoms):
+        names = ", ".join(sp.sstr(a) for a in atoms)
+        raise SceneDerivationError(
+            f"scene {scene}: {what} depends on {names}, which grow without bound "
+            "(they must drop out)"
+        )
     checks.append((f"{what} is free of {', '.join(sp.sstr(a) for a in atoms)}", "numeric"))
     zero = {a: 0 for a in sorted(atoms, key=lambda a: -sp.count_ops(a))}
     return expr.subs(zero)
@@ -160,11 +149,11 @@ def _map_functions(scene: Scene, r: list[sp.Expr]):
                 f"scene {scene.name}: the map function {f} is neither driven (drive=...) nor "
                 "moved by the momentum equation (velocities=...)"
             )
-        if f in drive and f.args != (sy_time(),):
+        if f in drive and f.args != (T,):
             raise SceneDerivationError(
                 f"scene {scene.name}: a driven map function depends on t only, got {f}"
             )
-        if f in moved and set(f.args) != {*scene.depends_on, sy_time()}:
+        if f in moved and set(f.args) != {*scene.depends_on, T}:
             raise SceneDerivationError(
                 f"scene {scene.name}: {f} must be a function of the field labels "
                 f"{scene.depends_on} and t"
@@ -175,12 +164,6 @@ def _map_functions(scene: Scene, r: list[sp.Expr]):
             f"{', '.join(map(str, moved))}; impose its rate with drive=..."
         )
     return drive, moved
-
-
-def sy_time() -> sp.Symbol:
-    from natmetric.symbolic.geometry import T
-
-    return T
 
 
 def _b_components(n: int) -> list[tuple[int, int]]:
@@ -244,7 +227,7 @@ def _state_variables(scene: Scene, B: sp.Matrix, checks: list):
 def derive(scene: Scene) -> DerivedScene:
     """Derive the law of ``scene`` (see the module docstring); raises
     :class:`SceneDerivationError` naming the step that does not hold."""
-    t = sy_time()
+    t = T
     checks: list[tuple[str, str]] = []
     n = scene.n_d
     P = scene.symbols()
@@ -303,12 +286,8 @@ def derive(scene: Scene) -> DerivedScene:
 
     # 4. state variables
     names, b_of, var_rates, reduced = _state_variables(scene, B, checks)
-    to_state = dict(zip([B[i, j] for i, j in _b_components(n)], [b_of[i, j] for i, j in
-                        _b_components(n)], strict=True))  # fmt: skip
-    Bdot = compact.xreplace(to_state) if not scene.state.variables else compact
-    rates_state = var_rates(Bdot)
-    if not scene.state.variables:
-        rates_state = [e.xreplace(to_state) for e in rates_state]
+    to_state = {B[i, j]: b_of[i, j] for i, j in _b_components(n)}
+    rates_state = var_rates(compact)  # in the state variables
     eps = eps_b.xreplace(to_state)
     if reduced:
         K_form = sp.Integer(n) / adjugate_plain(b_of).trace()
@@ -528,7 +507,7 @@ def _boundary(scene, geom, state, names, checks):
             continue
         if not isinstance(bc, FreeSurface):
             raise SceneDerivationError(f"scene {scene.name}: unknown boundary condition {bc!r}")
-        zeta, t = scene.depends_on[0], sy_time()
+        zeta, t = scene.depends_on[0], T
         H = sp.Symbol(scene.depth, real=True)
         p = sp.Function("p")(zeta, t)
         G_f = F_inv * b_of.xreplace(state_f) * F_inv.T
@@ -628,8 +607,6 @@ def kernel_spec(derived: DerivedScene) -> KernelSpec:
     init = derived.initial
     formula = None
     if scene.schedule.kind == "formula":
-        from natmetric.symbolic.geometry import T
-
         formula = scene.formula(scene.schedule.formula, {"t": T}, "schedule formula")
         extra = formula.free_symbols - {T, *P.values()}
         if extra:

@@ -66,11 +66,6 @@ def entries() -> dict[str, SceneEntry]:
     return dict(sorted(_REGISTRY.items()))
 
 
-def registered() -> dict[str, SceneEntry]:
-    """The same as :func:`entries` (kept for readers of older code)."""
-    return entries()
-
-
 def _as_scene(obj, where: str):
     Scene = _scene_type()
     if callable(obj) and not isinstance(obj, Scene):

@@ -33,13 +33,14 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import (
+    CFL_EXCEEDED,
     CFL_LIMIT,
     OK,
-    RUNAWAY,
     STATUS,
     ColumnProblem,
     ColumnRecord,
     OdeProblem,
+    time_grid,
 )
 from natmetric.numerics.windows import finite_or_none
 from natmetric.scenes.base import Scene
@@ -51,8 +52,8 @@ STEADY_TOLERANCE = 1e-6
 SAMPLE_INTERVAL = 0.05  # tau0 between samples
 #: RK4 step of homogeneous scenes (tau0)
 ODE_DT = 0.005
-#: cells of a column when not given: natmetric's default grid for the slope outside
-#: its unsteady regime (natmetric.scenes.slope.accuracy at the default accuracy)
+#: cells of a column when not given: the slope's default-accuracy grid outside its
+#: unsteady regime
 DEFAULT_CELLS = 45
 DEFAULT_CFL = 0.95
 MIN_CELLS = 8
@@ -100,10 +101,11 @@ class SceneRun:
         return out
 
 
-def _regime(status: int, times: np.ndarray, mags: np.ndarray, rows: np.ndarray):
-    """(regime, time) from the sampled largest magnitude and the sampled fields."""
+def _regime(status: int, stopped_at: float, times: np.ndarray, mags: np.ndarray, rows):
+    """(regime, time): a stopped run is a blow-up at ``stopped_at`` (``unresolved`` when
+    the Courant check stopped it), else from the sampled largest magnitude and fields."""
     if status != OK:
-        return "blow-up", float(times[-1]) if times.size else 0.0
+        return ("unresolved" if status == CFL_EXCEEDED else "blow-up"), stopped_at
     half = mags[mags.size // 2 :]
     if half.size >= 3 and np.all(np.diff(half) > 0) and half[-1] > GROWTH_FACTOR * half[0]:
         t_half = times[mags.size // 2 :]
@@ -160,25 +162,20 @@ def _schedule(scene: Scene, k, vals: dict, dt: float):
 
 
 def _run_ode(scene: Scene, k, vals: dict, p: tuple, t_end: float) -> SceneRun:
-    n_steps = max(1, math.ceil(t_end / ODE_DT - 1e-9))
-    dt = t_end / n_steps
+    dt, n_steps = time_grid(t_end, ODE_DT)
     every = max(1, round(SAMPLE_INTERVAL / dt))
     kind, sched, _ = _schedule(scene, k, vals, dt)
     q = np.array(k.INITIAL, dtype=float)
     history = np.full((len(k.FIELDS), n_steps // every + 1), np.nan)
-    warm = OdeProblem(dt, p[0], p[1], kind, sched, every, RUNAWAY_LIMIT)
-    k.integrate_ode(q.copy(), warm, 1, np.zeros((len(k.FIELDS), 2)))  # compile or load
+    problem = OdeProblem(dt, p[0], p[1], kind, sched, every, RUNAWAY_LIMIT)
+    k.integrate_ode(q.copy(), problem, 1, np.zeros((len(k.FIELDS), 2)))  # compile or load
     t0 = time.perf_counter()
-    status, done = k.integrate_ode(
-        q, OdeProblem(dt, p[0], p[1], kind, sched, every, RUNAWAY_LIMIT), n_steps, history
-    )
+    status, done = k.integrate_ode(q, problem, n_steps, history)
     wall = time.perf_counter() - t0
     ok = history[:, np.isfinite(history).all(axis=0)]
     times = np.arange(ok.shape[1]) * every * dt
     mags = np.abs(ok).max(axis=0) if ok.size else np.zeros(0)
-    regime, at = _regime(status, times, mags, ok.T)
-    if status != OK:
-        at = done * dt
+    regime, at = _regime(status, done * dt, times, mags, ok.T)
     obs: dict[str, float | None] = {n: None for n in k.OBSERVABLES}
     if status == OK and k.OBSERVABLES:
         out = k.observables_numpy(*q, *p[0])
@@ -203,14 +200,12 @@ def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple
     q = np.tile(np.array(k.INITIAL, dtype=float)[:, None], (1, cells + 1))
     c0 = max(k.wave_speed(q[:, 0], p[0]), 1e-300)
     dz = h / cells
-    dt = cfl * dz / c0
-    n_steps = max(1, math.ceil(t_end / dt - 1e-9))
+    dt, n_steps = time_grid(t_end, cfl * dz / c0)
     if n_steps * (cells + 1) > 5e10:
         raise NatmetricInputError(
             f"{n_steps} steps of {cells + 1} nodes is beyond what natmetric runs; "
             "lower t_end or cells"
         )
-    dt = t_end / n_steps
     kind, sched, t_off = _schedule(scene, k, vals, dt)
     problem = ColumnProblem(dz, dt, p[0], p[1], kind, sched, RUNAWAY_LIMIT)
     every = max(1, round(SAMPLE_INTERVAL / dt))
@@ -237,13 +232,7 @@ def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple
     samples = samples[valid]
     times = np.nonzero(valid)[0] * every * dt
     mags = np.abs(samples).max(axis=(1, 2)) if samples.size else np.zeros(0)
-    regime, at = _regime(
-        RUNAWAY if status != OK and STATUS[status] != "cfl-exceeded" else OK,
-        times, mags, samples.reshape(samples.shape[0], -1),
-    )  # fmt: skip
-    if status != OK:
-        at = done * dt
-        regime = "blow-up" if STATUS[status] != "cfl-exceeded" else "unresolved"
+    regime, at = _regime(status, done * dt, times, mags, samples.reshape(samples.shape[0], -1))
     obs = _column_observables(k, q if status == OK else None, samples, times, p[0], t_off)
     return SceneRun(scene.name, vals, STATUS[status], regime, t_end, dt, int(done), at, obs, wall,
                     cells, times, samples, tuple(k.FIELDS))  # fmt: skip

@@ -19,7 +19,14 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.numerics.problem import CFL_LIMIT, OK, STATUS, ColumnProblem, ColumnRecord
+from natmetric.numerics.problem import (
+    CFL_LIMIT,
+    OK,
+    STATUS,
+    ColumnProblem,
+    ColumnRecord,
+    time_grid,
+)
 from natmetric.numerics.windows import finite_or_none, settled, window_stats
 from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
 
@@ -354,9 +361,7 @@ def integrate_column(
     energy budget (over the steps actually taken)."""
     n = case.cells
     dz = case.h / n
-    dt = case.cfl * dz
-    n_steps = max(1, math.ceil(case.t_end / dt - 1e-9))
-    dt = case.t_end / n_steps
+    dt, n_steps = time_grid(case.t_end, case.cfl * dz)
     n_off = round(case.t_star / dt)  # the switch-off on the time grid
     sched = np.array([n_off * dt, case.omega])
     sample_every = max(1, round(SAMPLE_INTERVAL / dt))
