@@ -19,7 +19,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from natmetric.codegen.spec import KernelSpec
 
-GENERATOR_VERSION = "3"
+GENERATOR_VERSION = "4"
 #: Marks where a numerics template's copied part starts.
 TEMPLATE_MARKER = "# --- copied into generated modules below this line ---"
 

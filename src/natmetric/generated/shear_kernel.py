@@ -4,7 +4,7 @@ Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
 Source: natmetric.scenes.shear.model.kernel_spec.
 Symbolic input sha256: 5b05669733092cb81c6f094a571497782db474004c0baa979817c55c1f78fc19
-Generator version: 3
+Generator version: 4
 
 Simple shear r = (xi + gamma(t) zeta, zeta) at a constant shear rate: d_t alpha and
 d_t sigma~ from (d7), (r3), (e6), nondimensional (S = eta_p = 1).

@@ -4,7 +4,7 @@ Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
 Source: natmetric.scenes.shear.model.stress_kernel_spec.
 Symbolic input sha256: 5efc7847e8448e52f66f2c46d7ae8c97672c2a8d5686c591ed6d87ead0feee8f
-Generator version: 3
+Generator version: 4
 
 Simple shear at an imposed shear stress: d_t alpha from (d7), (r3) with sigma~ held
 fixed (the shear rate follows from d_t sigma~ = 0), nondimensional (S = eta_p = 1).

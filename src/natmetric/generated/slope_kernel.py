@@ -4,7 +4,7 @@ Regenerate with `natmetric codegen`; `natmetric codegen --check` fails when this
 file is stale.
 Source: natmetric.scenes.slope.model.kernel_spec.
 Symbolic input sha256: ef98acd70e9082c1a25cee1b7e2b5328f60cd3f2b868a659856a2dc605db61fb
-Generator version: 3
+Generator version: 4
 
 (eqs:1D) of the paper: d_t alpha (*a), d_t sigma~ (*s), d_t U (*u), with Eps (Eps)
 and nu(Eps) (*3), nondimensional (S = rho = eta_p = 1, section IV D).
@@ -203,9 +203,9 @@ def one_sided(q, j, side, dz, out):
 
 
 @njit(cache=True)
-def richtmyer_step(q, work, pr, p):
-    """One step in place: interior stages, boundary half cells, Dirichlet values."""
-    half, new, buf = work
+def richtmyer_step(q, new, work, pr, p):
+    """One step from q into new: interior stages, boundary half cells, Dirichlet values."""
+    half, buf = work
     nf, nn = q.shape
     dz, dt = pr.dz, pr.dt
     mid, dq, r, qt = buf[0], buf[1], buf[2], buf[3]
@@ -229,9 +229,6 @@ def richtmyer_step(q, work, pr, p):
             new[f, j] = q[f, j] + dt * r[f]
     apply_boundary(new[:, 0], 0, p)
     apply_boundary(new[:, nn - 1], 1, p)
-    for f in range(nf):
-        for j in range(nn):
-            q[f, j] = new[f, j]
 
 
 @njit(cache=True)
@@ -268,37 +265,62 @@ def column_record(q, n, rec):
 
 
 @njit(cache=True)
+def next_record(n, rec):
+    """The first step after n at which column_record has something to do."""
+    nxt = (n // rec.sample_every + 1) * rec.sample_every
+    for k in range(rec.snap_steps.shape[0]):
+        if n < rec.snap_steps[k] < nxt:
+            nxt = rec.snap_steps[k]
+    return nxt
+
+
+@njit(cache=True)
 def integrate_column(q, pr, n0, n_steps, rec):
     """Steps n0 .. n0 + n_steps of q[field, node] in place -> (status, steps done).
 
     The forcing at step n is taken at time (n0 + n + 1/2) dt; samples and
     snapshots count steps from n0 = 0 (see ColumnProblem and ColumnRecord)."""
+    spare = np.empty_like(q)
+    status, done, flipped = _steps(q, spare, pr, n0, n_steps, rec)
+    if flipped:  # the last step wrote into the spare buffer
+        q[:, :] = spare
+    return status, done
+
+
+@njit(cache=True)
+def _steps(q, spare, pr, n0, n_steps, rec):
+    """integrate_column's loop, stepping between q and spare without copying; returns
+    (status, steps done, whether the result is in spare)."""
     nf, nn = q.shape
     budget, kinds = rec.budget, rec.kinds
     nb = budget.shape[0]
     before = np.zeros(nb)
     after = np.zeros(nb)
     tmp = np.zeros(nb)
-    work = (np.zeros((nf, nn - 1)), np.zeros((nf, nn)), np.zeros((4, nf)))
+    work = (np.zeros((nf, nn - 1)), np.zeros((4, nf)))
     p_on, p_off, dz, dt = pr.p_on, pr.p_off, pr.dz, pr.dt
     p = np.zeros(p_on.shape[0])
     p_prev = np.full(p_on.shape[0], np.nan)
     apply_boundary(q[:, 0], 0, p_on)
     apply_boundary(q[:, nn - 1], 1, p_on)
+    cur, nxt, flipped = q, spare, False
+    due = n0  # the next step column_record has work at
     for n in range(n_steps + 1):
         if n % CHECK_EVERY == 0 or n == n_steps:
-            status = column_check(q, pr.limit)
+            status = column_check(cur, pr.limit)
             if status != OK:
-                return status, n
-        column_record(q, n0 + n, rec)
+                return status, n, flipped
+        if n0 + n == due:
+            column_record(cur, due, rec)
+            due = next_record(due, rec)
         if n == n_steps:
             break
         if n % CHECK_EVERY == 0:
             courant = 0.0
             for j in range(nn):
-                courant = max(courant, wave_speed(q[:, j], p_on) * dt / dz)
+                courant = max(courant, wave_speed(cur[:, j], p_on) * dt / dz)
             if courant > CFL_LIMIT:
-                return CFL_EXCEEDED, n
+                return CFL_EXCEEDED, n, flipped
         factor = schedule(pr.schedule, (n0 + n + 0.5) * dt, pr.sched)
         changed = False
         for k in range(p.shape[0]):
@@ -307,16 +329,17 @@ def integrate_column(q, pr, n0, n_steps, rec):
             p_prev[k] = p[k]
         if nb:
             if changed:  # densities depend on p: recompute when it changes
-                depth_integrals(q, p, dz, before, tmp)
+                depth_integrals(cur, p, dz, before, tmp)
             else:  # otherwise the previous step's "after" is this step's "before"
                 for b in range(nb):
                     before[b] = after[b]
-        richtmyer_step(q, work, pr, p)
+        richtmyer_step(cur, nxt, work, pr, p)
+        cur, nxt, flipped = nxt, cur, not flipped
         if nb:
-            depth_integrals(q, p, dz, after, tmp)
+            depth_integrals(cur, p, dz, after, tmp)
             for b in range(nb):
                 if kinds[b] == 1:
                     budget[b] += 0.5 * dt * (before[b] + after[b])
                 else:
                     budget[b] = after[b]
-    return OK, n_steps
+    return OK, n_steps, flipped
