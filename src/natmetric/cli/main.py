@@ -202,6 +202,8 @@ def cmd_derive(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from natmetric.studies.executors import jobs_arg
+
     parser = argparse.ArgumentParser(
         prog="natmetric", description="Lagrangian continuum mechanics on a relaxing natural metric."
     )
@@ -212,7 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--brief", action="store_true", help="do not print the derived forms")
     v.add_argument(
         "--jobs",
-        type=int,
+        type=jobs_arg,
         default=min(2, os.cpu_count() or 1),
         help="topics run in parallel processes (default: up to 2)",
     )
@@ -259,9 +261,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except NatmetricInputError as exc:
+    except NatmetricInputError as exc:  # bad input: exit 2, one line, nothing written
         print(f"natmetric {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # Ctrl-C: exit 130, no traceback
+        print(f"natmetric {args.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -32,7 +32,7 @@ def test_csv_cases_are_read(tmp_path):
 @pytest.mark.parametrize(
     ("text", "match"),
     [
-        ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10\n1,x,0.3,5,10\n", "line 3: not a number"),
+        ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10\n1,x,0.3,5,10\n", "line 3: forcing = .x. is not a number"),
         ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5\n", "line 2: missing value"),
         ("h,forcing,yield,t_star,t_end\n-1,0.2,0.3,5,10\n", "line 2: --h"),
         ("h,forcing,yield,t_star,t_end,colour\n1,0.2,0.3,5,10,red\n", "unknown column"),
@@ -70,13 +70,13 @@ def test_each_case_is_written_and_resume_skips_finished_ones(tmp_path):
     src.write_text(SMALL)
     out = tmp_path / "out.csv"
     cases = cases_from_csv(src)
-    assert run_sweep(cases[:1], out, jobs=1) == 1  # an "interrupted" sweep: one case done
-    assert run_sweep(cases, out, jobs=2, resume=True) == 1  # only the other one runs
+    assert run_sweep(cases[:1], out, jobs=1).written == 1  # an "interrupted" sweep: one case done
+    assert run_sweep(cases, out, jobs=2, resume=True).written == 1  # only the other one runs
     with open(out, newline="") as fh:
         rows = list(csv.DictReader(fh))
     assert sorted(float(r["forcing"]) for r in rows) == [0.2, 0.4]
     assert {r["regime"] for r in rows} == {"unsteady", "steady-yield"}
-    assert run_sweep(cases, out, jobs=1, resume=True) == 0
+    assert run_sweep(cases, out, jobs=1, resume=True).written == 0
 
 
 def test_sweep_cli_and_its_errors(tmp_path, capsys):
@@ -133,7 +133,7 @@ def test_an_interrupted_sweep_keeps_its_cases_and_resumes_without_redoing_them(t
     with pytest.raises(KeyboardInterrupt):
         run_sweep(cases, out, jobs=1, progress=interrupt)
     assert len(_without_timing(out)) == 2  # the finished cases are on disk
-    assert run_sweep(cases, out, jobs=2, resume=True) == 4
+    assert run_sweep(cases, out, jobs=2, resume=True).written == 4
     assert len(_without_timing(out)) == 6
 
 
@@ -147,7 +147,7 @@ def test_a_case_whose_worker_dies_is_retried(tmp_path):
             os.kill(child.pid, signal.SIGKILL)
             killed.append(child.pid)
 
-    assert run_sweep(cases, out, jobs=2, progress=kill_a_worker) == 6
+    assert run_sweep(cases, out, jobs=2, progress=kill_a_worker).written == 6
     assert killed
     rows = _without_timing(out)
     assert [float(r["forcing"]) for r in rows] == [c.forcing for c in cases]  # once each
@@ -175,9 +175,9 @@ def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
 
 def test_an_unreachable_scheduler_is_a_clear_error(tmp_path, capsys, monkeypatch):
     pytest.importorskip("distributed")
-    import natmetric.scenes.slope.sweep as sweep
+    import natmetric.studies.executors as executors
 
-    monkeypatch.setattr(sweep, "CONNECT_TIMEOUT", 2)
+    monkeypatch.setattr(executors, "CONNECT_TIMEOUT", 2)
     src = tmp_path / "c.csv"
     src.write_text(SMALL)
     out = tmp_path / "o.csv"

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
+from natmetric.studies.executors import jobs_arg
 from natmetric.studies.figures import require_matplotlib
 
 
@@ -147,33 +149,59 @@ def fmt(v) -> str:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from natmetric.scenes.slope.sweep import SweepError, load_cases, run_sweep, text_progress
+    from natmetric.scenes.slope.sweep import (
+        SweepError,
+        check_jobs,
+        check_output,
+        check_scheduler,
+        load_cases,
+        run_sweep,
+        text_progress,
+    )
+    from natmetric.studies.executors import Interrupted
+    from natmetric.studies.store import store_path
 
     if (args.source is None) == (args.preset is None):
         raise NatmetricInputError("give a source file or --preset NAME (one of them)")
+    if args.jobs is not None:
+        check_jobs(args.jobs)
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
+        if args.jobs is not None:
+            raise NatmetricInputError("--jobs is for local workers; a --scheduler has its own")
+    sources = [Path(args.source)] if args.source else []
+    out = check_output(Path(args.out), sources)
     # validates every case before anything runs
     cases = load_cases(args.source or args.preset, accuracy=args.accuracy)
     try:
-        n = run_sweep(
+        done = run_sweep(
             cases,
-            Path(args.out),
+            out,
             jobs=args.jobs,
             resume=args.resume,
             progress=None if args.quiet else text_progress,
             scheduler=args.scheduler,
             settle=not args.full_runs,
+            sources=sources,
         )
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Interrupted) as exc:
         print(
-            f"natmetric sweep: interrupted; the finished cases are in {args.out}: "
-            "rerun with --resume to do the rest",
+            f"natmetric sweep: interrupted; every finished case is in {store_path(out)} "
+            f"and {out}: rerun with --resume to do the rest",
             file=sys.stderr,
         )
-        return 130
+        return 143 if getattr(exc, "signum", None) == signal.SIGTERM else 130
     except SweepError as exc:
         print(f"natmetric sweep: error: {exc}", file=sys.stderr)
         return 1
-    print(f"{n} case(s) written to {args.out} ({len(cases) - n} already there)")
+    print(f"{done.written} case(s) written to {out} ({done.already} already there)")
+    if done.failed:
+        print(
+            f"natmetric sweep: {done.failed} case(s) failed; their rows have status "
+            "'error' and a message",
+            file=sys.stderr,
+        )
+        return 1
     return 0
 
 
@@ -272,7 +300,7 @@ def add_commands(sub) -> None:
     sw.add_argument("--preset", help="a preset by name (the same as giving it as source)")
     accuracy_argument(sw)
     sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
-    sw.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    sw.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
     sw.add_argument("--quiet", action="store_true", help="no progress bar")
     sw.add_argument(
@@ -307,5 +335,5 @@ def add_commands(sub) -> None:
     pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
     pa.add_argument("--out", required=True, help="output folder")
     pa.add_argument("--quick", action="store_true", help="a small sweep for a first look")
-    pa.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    pa.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
     pa.set_defaults(func=cmd_paper)

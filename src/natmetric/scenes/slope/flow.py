@@ -31,6 +31,11 @@ from natmetric.numerics.windows import finite_or_none, settled, window_stats
 from natmetric.scenes.slope.accuracy import DEFAULT_ACCURACY, DEFAULT_CFL, cells_for, check_accuracy
 
 MIN_CELLS = 8
+#: Upper bounds checked before a case runs: beyond them a run would take hours
+#: (about 5e7 node updates per second on one core) or exhaust memory.
+MAX_CELLS = 100_000
+MAX_STEPS = 10**8
+MAX_NODE_STEPS = 10**11
 #: The paper's steadiness criterion: spread / |mean| < 0.02 over the window.
 STEADY_TOLERANCE = 0.02
 #: A field beyond this magnitude is reported as runaway, not integrated further.
@@ -81,43 +86,60 @@ class SlopeCase:
     accuracy: float | None = None
 
     def __post_init__(self) -> None:
+        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
         if self.accuracy is not None:
             if self.cells is not None:
                 raise NatmetricInputError("give --cells or --accuracy, not both")
+            object.__setattr__(self, "accuracy", _number("accuracy", self.accuracy))
             check_accuracy(self.accuracy)
-        if self.cells is None and isinstance(self.h, int | float) and math.isfinite(self.h):
-            tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
-            x = self.forcing / self.yield_ if self.yield_ else None
-            object.__setattr__(self, "cells", cells_for(max(self.h, 0.0), tol, x))
-        for name in ("h", "forcing", "yield_", "t_star", "t_end", "cfl", "omega"):
-            v = getattr(self, name)
-            if not isinstance(v, int | float) or not math.isfinite(v):
-                raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
         if self.h <= 0:
             raise NatmetricInputError(f"--h (H/l0) must be > 0, got {self.h}")
-        if self.forcing < 0:
-            raise NatmetricInputError(f"--forcing (rho G_x H/S) must be >= 0, got {self.forcing}")
         if not 0 <= self.yield_ < 1:
             raise NatmetricInputError(
                 f"--yield (sigma_Y/S) must be in [0, 1) (the model assumes sigma_Y < S), "
                 f"got {self.yield_}"
             )
-        if self.t_star < 0:
-            raise NatmetricInputError(f"--t-star must be >= 0, got {self.t_star}")
-        if self.t_end <= 0 or self.t_star > self.t_end:
+        if self.cells is None:
+            tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
+            x = self.forcing / self.yield_ if self.yield_ else None
+            object.__setattr__(self, "cells", cells_for(self.h, tol, x))
+        if isinstance(self.cells, bool) or not isinstance(self.cells, int | np.integer):
+            raise NatmetricInputError(f"--cells must be an integer, got {self.cells!r}")
+        object.__setattr__(self, "cells", int(self.cells))
+        if not MIN_CELLS <= self.cells <= MAX_CELLS:
             raise NatmetricInputError(
-                f"--t-end must be > 0 and >= --t-star, got t-star={self.t_star}, t-end={self.t_end}"
+                f"--cells must be in [{MIN_CELLS}, {MAX_CELLS}] (the boundary closure needs "
+                f"three nodes per side), got {self.cells}"
             )
-        if not isinstance(self.cells, int) or self.cells < MIN_CELLS:
+        if self.forcing < 0:
+            raise NatmetricInputError(f"--forcing (rho G_x H/S) must be >= 0, got {self.forcing}")
+        if self.t_star <= 0:
             raise NatmetricInputError(
-                f"--cells must be an integer >= {MIN_CELLS} (the boundary closure needs three "
-                f"nodes per side), got {self.cells!r}"
+                f"--t-star must be > 0 (the forcing is on for 0 <= t < T*), got {self.t_star}"
+            )
+        if self.t_star > self.t_end:
+            raise NatmetricInputError(
+                f"--t-end must be >= --t-star, got t-star={self.t_star}, t-end={self.t_end}"
             )
         if self.omega < 0:
             raise NatmetricInputError(f"--omega must be >= 0 (0: steady slope), got {self.omega}")
         if not 0 < self.cfl <= CFL_LIMIT:
             raise NatmetricInputError(
                 f"--cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}"
+            )
+        dt = self.cfl * self.h / self.cells
+        steps = self.t_end / dt
+        if dt > self.t_star / 8:
+            raise NatmetricInputError(
+                f"the time step cfl h/cells = {dt:.3g} does not resolve the forcing (at most "
+                f"T*/8 = {self.t_star / 8:.3g}): lower --h or raise --cells"
+            )
+        if steps > MAX_STEPS or steps * (self.cells + 1) > MAX_NODE_STEPS:
+            raise NatmetricInputError(
+                f"t_end cells/(cfl h) = {steps:.3g} steps of {self.cells + 1} nodes is more than "
+                f"this solver takes ({MAX_STEPS:.0e} steps, {MAX_NODE_STEPS:.0e} node updates: "
+                "hours): lower --t-end or --cells, or raise --cfl or --h"
             )
 
     @classmethod
@@ -152,6 +174,34 @@ class SlopeCase:
 
 def _flag(name: str) -> str:
     return "--" + name.rstrip("_").replace("_", "-")
+
+
+#: node updates per call of a compiled integrator (about 0.05 s): between calls Python
+#: sees signals, so Ctrl-C stops a run at once.  Chunks do not change the result.
+CHUNK_NODE_STEPS = 2_000_000
+
+
+def check_times(times, t_end: float) -> tuple[float, ...]:
+    """Snapshot times as floats in [0, t_end], or an error saying which is not."""
+    out = []
+    for t in times:
+        if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
+            raise NatmetricInputError(f"snapshot_times must be numbers, got {t!r}")
+        if not 0 <= t <= t_end:
+            raise NatmetricInputError(f"snapshot time {t} is outside the run [0, t_end = {t_end}]")
+        out.append(float(t))
+    return tuple(out)
+
+
+def _number(name: str, v) -> float:
+    """``v`` as a finite float, or an error naming the parameter: numpy numbers are
+    accepted, strings and bools are not (they are not numbers, whatever they hold)."""
+    if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+        raise NatmetricInputError(f"{_flag(name)} must be a number, got {v!r}")
+    v = float(v)
+    if not math.isfinite(v):
+        raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
+    return v
 
 
 @dataclass(frozen=True)
@@ -359,6 +409,7 @@ def integrate_column(
     ``settle``: stop early once the observables have settled (see SETTLE_TOLERANCE);
     snapshots in the part skipped are the settled state.  ``energy``: integrate the
     energy budget (over the steps actually taken)."""
+    snapshot_times = check_times(snapshot_times, case.t_end)
     n = case.cells
     dz = case.h / n
     dt, n_steps = time_grid(case.t_end, case.cfl * dz)
@@ -379,8 +430,12 @@ def integrate_column(
     rec = ColumnRecord(sample_every, 0, history, snap_steps, snaps, col.kinds[: len(budget)],
                        budget)  # fmt: skip
     t0 = time.perf_counter()
-    if not settle:
-        status, done = _call(col, q, fixed, (0, n_steps), rec)
+    if not settle:  # in chunks of a fraction of a second, so that Ctrl-C acts at once
+        chunk = max(1, CHUNK_NODE_STEPS // (n + 1))
+        status, done = OK, 0
+        while done < n_steps and status == OK:
+            status, k = _call(col, q, fixed, (done, min(chunk, n_steps - done)), rec)
+            done += k
         settled_at = frozen_at = None
     else:
         status, done, settled_at, frozen_at = _settling(

@@ -1,37 +1,77 @@
 """Sweeps of slope-flow cases: inputs from CSV, a TOML grid or a preset; results to CSV.
 
-Cases run over a local process pool (``jobs``, default all local cores) or a
-Dask distributed cluster (``scheduler``).  Each finished case is appended to
-the output CSV and flushed at once, so an interrupted sweep keeps what it
-finished and ``resume=True`` skips the cases already in the file; a case whose
-worker dies is retried.  Bad input (a malformed CSV line, an unknown column, a
-value out of range) is reported with its line before anything runs.
+Cases run over local worker processes (``jobs``, default all local cores) or a
+Dask distributed cluster (``scheduler``), natmetric.studies.executors.  Each
+finished case is committed at once to a durable store next to the output
+(``OUT.sqlite``, natmetric.studies.store), so an interrupted or killed sweep keeps
+every case it finished and ``resume=True`` runs only the rest; a case that raises
+is kept with its error, and a case whose worker dies is run again.  Every input is
+checked before anything runs, and bad input (a malformed line, an unknown column,
+a value out of range) is reported with its line.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import itertools
+import math
 import os
 import sys
 import tomllib
 from collections.abc import Callable, Iterable
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import STATUS
 from natmetric.scenes.slope.accuracy import check_accuracy
 from natmetric.scenes.slope.flow import SUMMARY_FIELDS, SlopeCase, column, run_slope
+from natmetric.studies.executors import (
+    check_jobs,
+    connect,
+    run_dask,
+    run_local,
+    signals_raise,
+)
+from natmetric.studies.store import (
+    ERROR,
+    SweepStore,
+    case_key,
+    store_path,
+    write_csv_atomic,
+)
 
-#: the columns that identify a case (cells is what was used, also when chosen by accuracy)
-KEY_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega")
-INPUT_COLUMNS = (*KEY_COLUMNS, "accuracy")
+INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega", "accuracy")
 REQUIRED = ("h", "forcing", "yield", "t_star", "t_end")
 RESULT_COLUMNS = tuple(k for k in SUMMARY_FIELDS if k != "cells")  # cells is an input
-COLUMNS = INPUT_COLUMNS + RESULT_COLUMNS
+#: a CSV row: the inputs, whether the case ran to t_end, the results, and the error
+#: message of a case that raised (status "error")
+COLUMNS = (*INPUT_COLUMNS, "full_run", *RESULT_COLUMNS, "message")
 
 
-def _case(values: dict[str, str | float], where: str, accuracy: float | None = None) -> SlopeCase:
+def _value(column: str, v, where: str) -> float | int:
+    """One input value: a number (text from a CSV, a number from TOML), never a bool,
+    a list, a table or a date; cells an integer."""
+    if isinstance(v, str):
+        try:
+            number = float(v)
+        except ValueError:
+            raise NatmetricInputError(f"{where}: {column} = {v!r} is not a number") from None
+    elif isinstance(v, int | float) and not isinstance(v, bool):
+        number = float(v)
+    else:
+        raise NatmetricInputError(f"{where}: {column} = {v!r} is not a number ({type(v).__name__})")
+    if not math.isfinite(number):
+        raise NatmetricInputError(f"{where}: {column} = {v!r} is not a finite number")
+    if column == "cells":
+        if number != int(number):
+            raise NatmetricInputError(f"{where}: cells = {v!r} is not an integer")
+        return int(number)
+    return number
+
+
+def _case(values: dict, where: str, accuracy: float | None = None) -> SlopeCase:
     if accuracy is not None and values.get("cells") in (None, ""):
         values = {**values, "accuracy": values.get("accuracy") or accuracy}
     unknown = set(values) - set(INPUT_COLUMNS)
@@ -42,31 +82,51 @@ def _case(values: dict[str, str | float], where: str, accuracy: float | None = N
     missing = [c for c in REQUIRED if values.get(c) in (None, "")]
     if missing:
         raise NatmetricInputError(f"{where}: missing value(s) for {', '.join(missing)}")
-    try:
-        kw = {
-            ("yield_" if k == "yield" else k): (int(float(v)) if k == "cells" else float(v))
-            for k, v in values.items()
-            if v not in (None, "")
-        }
-    except ValueError as exc:
-        raise NatmetricInputError(f"{where}: not a number ({exc})") from None
+    kw = {
+        ("yield_" if k == "yield" else k): _value(k, v, where)
+        for k, v in values.items()
+        if v not in (None, "")
+    }
     try:
         return SlopeCase(**kw)
     except NatmetricInputError as exc:
         raise NatmetricInputError(f"{where}: {exc}") from None
 
 
+def read_text(path: Path, what: str) -> str:
+    """The text of an input file (UTF-8, a byte-order mark allowed), or a one-line error."""
+    try:
+        return Path(path).read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise NatmetricInputError(f"{what} {path}: no such file") from None
+    except IsADirectoryError:
+        raise NatmetricInputError(f"{what} {path}: is a folder, not a file") from None
+    except UnicodeDecodeError as exc:
+        raise NatmetricInputError(
+            f"{what} {path}: not UTF-8 text (byte {exc.start}: {exc.object[exc.start]:#04x})"
+        ) from None
+    except OSError as exc:
+        raise NatmetricInputError(f"{what} {path}: cannot read it ({exc.strerror})") from None
+
+
 def cases_from_csv(path: Path, accuracy: float | None = None) -> list[SlopeCase]:
-    with open(path, newline="") as fh:
-        reader = csv.DictReader(fh)
-        if reader.fieldnames is None:
+    """One case per line of a CSV file whose header names the columns (INPUT_COLUMNS)."""
+    reader = csv.DictReader(io.StringIO(read_text(path, "input"), newline=""))
+    try:
+        header = reader.fieldnames
+        if header is None:
             raise NatmetricInputError(f"{path}: empty file, expected a header line")
+        repeated = sorted({c for c in header if header.count(c) > 1})
+        if repeated:
+            raise NatmetricInputError(f"{path}: column(s) {', '.join(repeated)} given twice")
         out = []
         for row in reader:
             where = f"{path}, line {reader.line_num}"
             if None in row:
                 raise NatmetricInputError(f"{where}: more values than columns")
             out.append(_case(row, where, accuracy))
+    except csv.Error as exc:
+        raise NatmetricInputError(f"{path}, line {reader.line_num}: {exc}") from None
     if not out:
         raise NatmetricInputError(f"{path}: no cases")
     return out
@@ -75,14 +135,19 @@ def cases_from_csv(path: Path, accuracy: float | None = None) -> list[SlopeCase]
 def cases_from_toml(path: Path, accuracy: float | None = None) -> list[SlopeCase]:
     """A grid: [grid] with a list (or a single value) per column; the cartesian product."""
     try:
-        data = tomllib.loads(Path(path).read_text())
+        data = tomllib.loads(read_text(path, "input"))
     except tomllib.TOMLDecodeError as exc:
         raise NatmetricInputError(f"{path}: {exc}") from None
     grid = data.get("grid")
     if not isinstance(grid, dict):
         raise NatmetricInputError(f"{path}: expected a [grid] table")
     keys = list(grid)
-    axes = [v if isinstance(v, list) else [v] for v in grid.values()]
+    axes = []
+    for key, v in grid.items():
+        axis = v if isinstance(v, list) else [v]
+        if not axis:
+            raise NatmetricInputError(f"{path}: {key} = [] has no values")
+        axes.append(axis)
     return [
         _case(dict(zip(keys, combo, strict=True)), f"{path}, grid point {k + 1}", accuracy)
         for k, combo in enumerate(itertools.product(*axes))
@@ -179,19 +244,18 @@ def load_cases(source: str, accuracy: float | None = None) -> list[SlopeCase]:
     return preset(source, accuracy)
 
 
-def _key(values: Iterable) -> tuple[float, ...]:
-    return tuple(round(float(v), 9) for v in values)
+#: the type of every column, for reading rows back exactly as they were written
+INT_COLUMNS = frozenset({"cells", "steps"})
+BOOL_COLUMNS = frozenset(
+    {"full_run", "forced_steady", "wall_steady", "flow_steady", "residual_steady"}
+)
+TEXT_COLUMNS = frozenset({"status", "regime", "message"})
 
 
-def case_key(c: SlopeCase) -> tuple[float, ...]:
-    """The identity of a case: the values of KEY_COLUMNS."""
-    return _key((c.h, c.forcing, c.yield_, c.t_star, c.t_end, c.cells, c.cfl, c.omega))
-
-
-def run_row(c: SlopeCase, settle: bool = True) -> dict:
-    """One case run and turned into its CSV row (the inputs, then RESULT_COLUMNS)."""
-    s = run_slope(c, settle=settle, energy=False).summary()
-    row = {
+def case_values(c: SlopeCase, settle: bool = True) -> dict:
+    """The inputs of a case and the settings that change its result: its store key."""
+    return {
+        "scene": "slope",
         "h": c.h,
         "forcing": c.forcing,
         "yield": c.yield_,
@@ -201,9 +265,35 @@ def run_row(c: SlopeCase, settle: bool = True) -> dict:
         "cfl": c.cfl,
         "omega": c.omega,
         "accuracy": c.accuracy,
+        "full_run": not settle,
     }
-    row.update({k: s[k] for k in RESULT_COLUMNS})
+
+
+def sweep_key(c: SlopeCase, settle: bool = True) -> str:
+    """The exact identity of a case in a sweep store (natmetric.studies.store.case_key)."""
+    return case_key(case_values(c, settle))
+
+
+def _input_row(c: SlopeCase, settle: bool) -> dict:
+    row = case_values(c, settle)
+    del row["scene"]
     return row
+
+
+def run_row(c: SlopeCase, settle: bool = True) -> dict:
+    """One case run and turned into its CSV row (the inputs, then RESULT_COLUMNS)."""
+    s = run_slope(c, settle=settle, energy=False).summary()
+    return {**_input_row(c, settle), **{k: s[k] for k in RESULT_COLUMNS}, "message": None}
+
+
+def run_task(job: tuple[SlopeCase, bool]) -> dict:
+    """The picklable task a worker runs: (case, settle) -> its row."""
+    return run_row(*job)
+
+
+def error_row(c: SlopeCase, settle: bool, message: str) -> dict:
+    """The row of a case that raised: its inputs, status "error" and the message."""
+    return {**_input_row(c, settle), "status": "error", "message": message}
 
 
 def _schedules(cases: list[SlopeCase]) -> tuple[str, ...]:
@@ -221,114 +311,91 @@ def warm(schedules: tuple[str, ...] = ("step",)) -> None:
         column(name)
 
 
-def worker_context():
-    """The way local workers are started: forked from a clean server process.
-
-    Forking the sweep's own process (the default on Linux) copies whatever locks
-    its other threads hold at that moment; a pool rebuilt after a worker died can
-    then hang at start.  The fork server is single-threaded and has natmetric's
-    modules loaded, so workers still start in a fraction of a second (the kernels
-    come from numba's disk cache)."""
-    import multiprocessing
-
-    if "forkserver" not in multiprocessing.get_all_start_methods():  # pragma: no cover
-        return multiprocessing.get_context("spawn")
-    ctx = multiprocessing.get_context("forkserver")
-    ctx.set_forkserver_preload(["natmetric.scenes.slope.sweep"])
-    return ctx
-
-
-#: seconds to wait for a Dask scheduler before giving up
-CONNECT_TIMEOUT = 10
-
-
 class SweepError(RuntimeError):
-    """A sweep could not finish (the cases it finished are kept in its CSV)."""
+    """A sweep could not finish (the cases it finished are kept in its store)."""
 
 
-def _local(todo, jobs, settle, write, retries):
-    """Run ``todo`` on a local process pool; a pool broken by a dead worker is replaced
-    and the unfinished cases are retried (at most ``retries`` times)."""
-    from concurrent.futures.process import BrokenProcessPool
+@dataclass(frozen=True)
+class SweepOutcome:
+    """What a sweep did: cases run now, found finished in the store, and failed."""
 
-    remaining = {case_key(c): c for c in todo}
-    for attempt in range(retries + 1):
-        pool = ProcessPoolExecutor(
-            max_workers=jobs,
-            mp_context=worker_context(),
-            initializer=warm,
-            initargs=(_schedules(todo),),
-        )
-        broken = False
+    written: int
+    already: int
+    failed: int
+    store: Path
+
+
+def check_output(out: Path, sources: Iterable[Path] = ()) -> Path:
+    """``out`` if a CSV can be written there, else an error saying why, before anything
+    runs: its folder must exist, it must not be a folder, nor one of the inputs."""
+    out = Path(out)
+    parent = out.parent
+    if not parent.exists():
+        raise NatmetricInputError(f"--out {out}: the folder {parent} does not exist")
+    if not parent.is_dir():
+        raise NatmetricInputError(f"--out {out}: {parent} is not a folder")
+    if out.is_dir():
+        raise NatmetricInputError(f"--out {out} is a folder; give a file name")
+    for src in sources:
+        if out.resolve() == Path(src).resolve():
+            raise NatmetricInputError(f"--out {out} is also the input; give another file")
+    if not os.access(parent, os.W_OK):
+        raise NatmetricInputError(f"--out {out}: the folder {parent} is not writable")
+    return out
+
+
+def typed(column: str, text: str | None):
+    """A CSV cell back as the value that was written (see the *_COLUMNS sets)."""
+    if text in (None, "", "None"):
+        return None
+    if column in TEXT_COLUMNS:
+        return text
+    if column in BOOL_COLUMNS:
+        if text not in ("True", "False"):
+            raise ValueError(f"{column}: {text!r} is not True or False")
+        return text == "True"
+    if column in INT_COLUMNS:
+        return int(text)
+    return float(text)
+
+
+def _import_csv(out: Path, store: SweepStore) -> int:
+    """Put the complete rows of a sweep CSV into an empty store (``--resume`` on a CSV
+    whose store is gone); incomplete or garbled lines are reported and their cases
+    run again.  Returns the rows imported."""
+    n = 0
+    with io.StringIO(read_text(out, "--resume")) as fh:
+        reader = csv.DictReader(fh)
+        if tuple(reader.fieldnames or ()) != COLUMNS:
+            raise NatmetricInputError(
+                f"--resume: {out} has other columns than this version writes; "
+                "delete it or choose another --out"
+            )
         try:
-            futures = {pool.submit(run_row, c, settle): k for k, c in remaining.items()}
-            for fut in as_completed(futures):
-                if isinstance(fut.exception(), BrokenProcessPool):
-                    broken = True
+            for row in reader:
+                where = f"{out}, line {reader.line_num}"
+                try:
+                    if None in row or None in row.values():
+                        raise ValueError("too many or too few values")
+                    values = {k: typed(k, v) for k, v in row.items()}
+                    if values["status"] not in STATUS.values():
+                        raise ValueError("no finished result")
+                    given = {k: row[k] for k in INPUT_COLUMNS if row[k] != ""}
+                    if values["accuracy"] is not None:  # the cells were chosen by it
+                        del given["cells"]
+                    case = _case(given, where)
+                    if case.cells != values["cells"]:
+                        raise ValueError("its cells are not the ones its accuracy gives")
+                except (ValueError, KeyError, NatmetricInputError) as exc:
+                    sys.stderr.write(
+                        f"natmetric sweep: {where} skipped ({exc}); it will run again\n"
+                    )
                     continue
-                write(fut.result())
-                del remaining[futures[fut]]
-        except BaseException:
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
-        pool.shutdown(wait=True)
-        if not broken:
-            return
-        if attempt == retries:
-            raise SweepError(
-                f"a worker died {retries + 1} times; {len(remaining)} case(s) not run "
-                "(the finished ones are in the CSV: rerun with --resume)"
-            )
-
-
-def _connect(address: str):
-    """A Dask client for the scheduler at ``address`` (the `cluster` extra), or a clear
-    error before anything is written."""
-    try:
-        from distributed import Client
-    except ImportError:
-        raise NatmetricInputError(
-            "--scheduler needs Dask distributed: pip install 'natmetric[cluster]'"
-        ) from None
-    try:
-        return Client(address, timeout=f"{CONNECT_TIMEOUT}s")
-    except (OSError, TimeoutError) as exc:
-        raise SweepError(
-            f"cannot reach the Dask scheduler at {address!r} within {CONNECT_TIMEOUT} s "
-            f"({exc}); nothing was run"
-        ) from None
-
-
-def _dask(todo, client, settle, write, retries):
-    """Run ``todo`` on a Dask cluster: every worker (also one that joins or restarts
-    later) compiles the kernels once before it takes a case, and a case whose worker
-    dies is rescheduled by Dask (``retries`` more times)."""
-    from distributed import WorkerPlugin
-    from distributed import as_completed as dask_completed
-
-    schedules = _schedules(todo)
-
-    class Warm(WorkerPlugin):
-        name = "natmetric-warm"
-
-        def setup(self, worker):
-            warm(schedules)
-
-    with client:
-        threads = set(client.nthreads().values())
-        if threads - {1}:
-            sys.stderr.write(
-                f"natmetric sweep: warning: workers with {sorted(threads)} threads; numba "
-                "kernels run one per core, start workers with --nthreads 1\n"
-            )
-        client.register_plugin(Warm())
-        futures = [client.submit(run_row, c, settle, pure=False, retries=retries) for c in todo]
-        try:
-            for fut in dask_completed(futures):
-                write(fut.result())
-        except BaseException:
-            client.cancel(futures)
-            raise
+                store.put(sweep_key(case, not values["full_run"]), values)
+                n += 1
+        except csv.Error as exc:
+            sys.stderr.write(f"natmetric sweep: {out}: the rest skipped ({exc})\n")
+    return n
 
 
 def run_sweep(
@@ -341,88 +408,94 @@ def run_sweep(
     scheduler: str | None = None,
     settle: bool = True,
     retries: int = 2,
-) -> int:
-    """Run ``cases``, appending one CSV row per finished case to ``out``; return rows written.
+    sources: Iterable[Path] = (),
+) -> SweepOutcome:
+    """Run ``cases`` into the sweep store next to ``out`` and export ``out`` from it.
 
-    Local processes (``jobs``, default all cores) or a Dask cluster (``scheduler``,
-    its address).  ``settle``: stop each case once its observables have settled
-    (natmetric.scenes.slope.flow.integrate_column).  When every case is done the file is
-    rewritten in the order of ``cases``, so that a run gives the same file however
-    it was scheduled."""
-    jobs = jobs or os.cpu_count() or 1
-    if jobs < 1:
-        raise NatmetricInputError(f"--jobs must be >= 1, got {jobs}")
-    out = Path(out)
-    done: set[tuple[float, ...]] = set()
-    if resume and out.exists():
-        with open(out, newline="") as fh:
-            reader = csv.DictReader(fh)
-            if tuple(reader.fieldnames or ()) != COLUMNS:
-                raise NatmetricInputError(
-                    f"--resume: {out} has other columns than this version writes; "
-                    "delete it or choose another --out"
-                )
-            for row in reader:
-                done.add(_key(row[c] for c in KEY_COLUMNS))
-    elif out.exists() and not resume:
-        out.unlink()
-    todo = [c for c in cases if case_key(c) not in done]
-    client = _connect(scheduler) if scheduler and todo else None
-    new_file = not out.exists()
-    written = 0
-    with open(out, "a", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
-        if new_file:
-            writer.writeheader()
-            fh.flush()
+    Every finished case is committed to the store (``out`` + .sqlite,
+    natmetric.studies.store) as it arrives, so nothing finished is lost, whatever
+    happens to the sweep; ``resume`` keeps the store's finished cases and runs only
+    the rest (without it the store starts empty).  A case that raises is stored with
+    status "error" and its message, and the others go on.  Local processes (``jobs``,
+    default all cores) or a Dask cluster (``scheduler``, its address).  ``settle``:
+    stop each case once its observables have settled
+    (natmetric.scenes.slope.flow.integrate_column).  ``out`` is written at the end (and
+    when the sweep is interrupted), atomically, with the rows in the order of
+    ``cases``; a duplicated case is run and written once."""
+    jobs = (os.cpu_count() or 1) if jobs is None else check_jobs(jobs)
+    out = check_output(out, sources)
+    if scheduler is not None:
+        check_scheduler(scheduler)
+    first: dict[str, SlopeCase] = {}
+    for c in cases:  # a case given twice runs once
+        first.setdefault(sweep_key(c, settle), c)
+    unique = list(first.items())
+    client = None
+    if scheduler is not None:  # before the store: an unreachable cluster writes nothing
+        try:
+            client = connect(scheduler)
+        except RuntimeError as exc:
+            raise SweepError(str(exc)) from None
+    with SweepStore(store_path(out)) as store:
+        store.lock()
+        if not resume:
+            store.clear()
+        elif store.count() == 0 and out.exists():
+            _import_csv(out, store)
+        finished = store.finished()
+        todo = [(k, (c, settle)) for k, c in unique if k not in finished]
+        by_key = dict(unique)
+        counts = {"written": 0, "failed": 0}
         if progress:
             progress(0, len(todo))
 
-        def write(row: dict) -> None:
-            nonlocal written
-            writer.writerow(row)
-            fh.flush()
-            written += 1
+        def report(key: str, row: dict | None, error: str | None) -> None:
+            if row is None:
+                store.put(key, error_row(by_key[key], settle, error or "failed"), ERROR, error)
+                counts["failed"] += 1
+            else:
+                store.put(key, row)
+            counts["written"] += 1
             if progress:
-                progress(written, len(todo))
+                progress(counts["written"], len(todo))
 
-        if client is not None:
-            _dask(todo, client, settle, write, retries)
-        elif todo:
-            _local(todo, jobs, settle, write, retries)
-    _sort(out, cases)
-    return written
+        restore = signals_raise()
+        try:
+            if todo and client is not None:
+                run_dask(todo, run_task, report, client=client, retries=retries,
+                         warm=warm, warm_args=(_schedules(cases),))  # fmt: skip
+            elif todo:
+                run_local(todo, run_task, report, jobs=jobs, retries=retries, warm=warm,
+                          warm_args=(_schedules(cases),), preload=[__name__])  # fmt: skip
+        finally:
+            restore()
+            if client is not None and not todo:
+                client.close()
+            write_csv_atomic(out, COLUMNS, store.rows(k for k, _ in unique))
+    return SweepOutcome(counts["written"], len(unique) - len(todo), counts["failed"], store.path)
 
 
-def _sort(out: Path, cases: list[SlopeCase]) -> None:
-    """Rewrite ``out`` with its rows in the order of ``cases`` (atomically)."""
-    order = {case_key(c): k for k, c in enumerate(cases)}
-    with open(out, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    rows.sort(key=lambda r: order.get(_key(r[c] for c in KEY_COLUMNS), len(order)))
-    tmp = out.with_name(out.name + ".tmp")
-    with open(tmp, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
-        writer.writeheader()
-        writer.writerows(rows)
-    os.replace(tmp, out)
+def check_scheduler(address: str) -> str:
+    """A Dask scheduler address, tcp://HOST:PORT (or HOST:PORT), checked before anything runs."""
+    from urllib.parse import urlsplit
+
+    url = urlsplit(address if "://" in address else f"tcp://{address}")
+    try:
+        port = url.port
+    except ValueError:
+        port = None
+    if url.scheme not in ("tcp", "tls", "inproc", "ws", "wss") or not url.hostname or port is None:
+        raise NatmetricInputError(
+            f"--scheduler {address!r}: expected an address such as tcp://HOST:8786"
+        )
+    return address
 
 
 def read_results(path: Path) -> list[dict]:
-    """Rows of a sweep CSV with numbers as floats, True/False as bools, empty as None."""
-
-    def value(v: str):
-        if v in ("", "None"):
-            return None
-        if v in ("True", "False"):
-            return v == "True"
-        try:
-            return float(v)
-        except ValueError:
-            return v
-
-    with open(path, newline="") as fh:
-        return [{k: value(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+    """Rows of a sweep CSV, every value of the type it was written with (numbers,
+    True/False, text; empty as None)."""
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        return [{k: typed(k, v) for k, v in row.items()} for row in csv.DictReader(fh)]
 
 
 def text_progress(k: int, n: int) -> None:
