@@ -192,6 +192,8 @@ def cmd_codegen(args: argparse.Namespace) -> int:
 
 
 def cmd_derive(args: argparse.Namespace) -> int:
+    if args.json and args.latex:
+        raise NatmetricInputError("--json and --latex are two formats: give one")
     from natmetric.scenes.entry import resolve
     from natmetric.scenes.registry import entries
 

@@ -23,6 +23,24 @@ CFL_LIMIT = 1.0
 CHECK_EVERY = 8
 
 
+#: The most steps a run may take (about half an hour for a 0-D scene, hours for a
+#: column): beyond it a run is refused before it starts, not left running for days.
+MAX_STEPS = 10**8
+
+
+def check_steps(t_end: float, dt: float, why: str) -> int:
+    """The steps t_end/dt, or an error saying that ``why`` (the inputs behind t_end and
+    dt) asks for more than MAX_STEPS."""
+    steps = t_end / dt
+    if not steps <= MAX_STEPS:
+        from natmetric.errors import NatmetricInputError
+
+        raise NatmetricInputError(
+            f"{why} needs {steps:.3g} steps of {dt:.3g}; at most {MAX_STEPS:.0e} are taken"
+        )
+    return math.ceil(steps)
+
+
 def time_grid(t_end: float, dt_max: float) -> tuple[float, int]:
     """(dt, steps): the fewest equal steps of at most ``dt_max`` that end exactly at t_end."""
     n_steps = max(1, math.ceil(t_end / dt_max - 1e-9))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from natmetric.errors import NatmetricInputError
 
 
@@ -11,6 +13,26 @@ def require_matplotlib() -> None:
         import matplotlib  # noqa: F401
     except ImportError as exc:  # pragma: no cover - depends on the installed extras
         raise NatmetricInputError("--plot needs matplotlib: pip install 'natmetric[plot]'") from exc
+
+
+def plot_target(path: str | Path) -> Path:
+    """``--plot FILE`` checked before anything is computed: matplotlib is installed,
+    the folder exists and matplotlib can write the file's format."""
+    require_matplotlib()
+    from matplotlib.figure import Figure
+
+    path = Path(path)
+    if not path.parent.is_dir():
+        raise NatmetricInputError(f"--plot {path}: the folder {path.parent} does not exist")
+    if path.is_dir():
+        raise NatmetricInputError(f"--plot {path} is a folder; give a file name")
+    formats = Figure().canvas.get_supported_filetypes()
+    if path.suffix.lstrip(".").lower() not in formats:
+        raise NatmetricInputError(
+            f"--plot {path}: matplotlib cannot write {path.suffix or 'a file without a suffix'}; "
+            f"use one of {', '.join('.' + f for f in sorted(formats))}"
+        )
+    return path
 
 
 def pyplot():

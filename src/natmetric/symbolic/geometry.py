@@ -40,8 +40,8 @@ def label_symbols(n_d: int) -> tuple[sp.Symbol, ...]:
 
 
 def check_dimension(n_d: int) -> None:
-    """Raise :class:`LabelCountError` unless ``n_d`` is 1, 2 or 3."""
-    if n_d not in (1, 2, 3):
+    """Raise :class:`LabelCountError` unless ``n_d`` is the integer 1, 2 or 3."""
+    if isinstance(n_d, bool) or not isinstance(n_d, int) or n_d not in (1, 2, 3):
         raise LabelCountError(f"n_d must be 1, 2 or 3, got {n_d!r}")
 
 
@@ -76,6 +76,12 @@ class LagrangianMap:
     ) -> None:
         reject_strings(r if not isinstance(r, sp.MatrixBase) else [], "the map r(xi, t)")
         reject_strings(list(labels), "the labels")
+        not_symbols = [x for x in labels if not isinstance(x, sp.Symbol)]
+        if not_symbols:
+            raise LabelCountError(
+                f"labels must be sympy Symbols (e.g. sympy.symbols('xi zeta', real=True)), "
+                f"got {not_symbols}"
+            )
         self.labels = tuple(labels)
         self.n_d = len(self.labels)
         if self.n_d not in (1, 2, 3):

@@ -85,6 +85,17 @@ class NaturalMetric:
         """
         reject_strings(matrix if not isinstance(matrix, sp.MatrixBase) else [], "natural metric")
         reject_strings(list(params), "natural-metric parameters")
+        if not isinstance(matrix, sp.MatrixBase):
+            rows_in = list(matrix) if isinstance(matrix, list | tuple) else None
+            if not rows_in or not all(isinstance(r, list | tuple) for r in rows_in):
+                raise MetricShapeError(
+                    f"a metric is a list of rows (or a sympy Matrix), got {matrix!r}"
+                )
+            lengths = sorted({len(r) for r in rows_in})
+            if len(lengths) != 1:
+                raise MetricShapeError(
+                    f"a metric's rows must have one length, got lengths {lengths}"
+                )
         m = sp.Matrix(matrix)
         rows, cols = m.shape
         if rows != cols:

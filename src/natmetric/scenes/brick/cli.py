@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from natmetric.studies.figures import require_matplotlib
+from natmetric.studies.figures import plot_target
 
 
 def cmd_brick(args: argparse.Namespace) -> int:
@@ -19,7 +19,7 @@ def cmd_brick(args: argparse.Namespace) -> int:
     }
     variants = VARIANTS if args.variant == "all" else (args.variant,)
     if args.plot:
-        require_matplotlib()
+        plot_target(args.plot)
     results = [run_brick(v, **params) for v in variants]  # each uses the parameters it has
     if args.plot:
         from natmetric.scenes.brick.figures import fig_h

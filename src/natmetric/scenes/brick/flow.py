@@ -20,7 +20,8 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.numerics.problem import OK, STATUS, OdeProblem
+from natmetric.numerics.problem import OK, STATUS, OdeProblem, check_steps
+from natmetric.numerics.windows import finite_or_none
 
 VARIANTS = ("coulomb", "bingham", "unified")
 DEFAULTS = {
@@ -33,6 +34,10 @@ DEFAULTS = {
     "T_Y": 0.2,
 }
 DT = 0.01
+#: the valid ranges (low, high]: a quasi-static tilt (the brick creeps at about
+#: tilt_rate, far below the slip speed ~ 1), and friction and yield coefficients of
+#: materials (tan 84 deg = 10); beyond them the model's assumptions do not hold
+RANGES = {"tilt_rate": (0.0, 0.1), "mu_s": (0.0, 10.0), "T_Y": (0.0, 10.0)}
 #: a slip is |v| rising above SLIP_FACTOR * tilt_rate, ending below STICK_FACTOR * tilt_rate
 #: (the quasi-static speed of a following brick is at most about tilt_rate)
 SLIP_FACTOR, STICK_FACTOR = 3.0, 0.1
@@ -46,7 +51,7 @@ class BrickResult:
     x_final: float
     x_nat_final: float | None
     residual: float | None
-    loop_area: float
+    loop_area: float | None  # None when the run did not finish
     theta: np.ndarray = field(repr=False)
     x: np.ndarray = field(repr=False)
     x_nat: np.ndarray | None = field(repr=False)
@@ -61,7 +66,7 @@ class BrickResult:
             "residual",
             "loop_area",
         )
-        return {k: getattr(self, k) for k in keys}
+        return {k: finite_or_none(getattr(self, k)) for k in keys}  # JSON: never NaN
 
 
 @cache
@@ -119,8 +124,13 @@ def run_brick(variant: str, **params: float) -> BrickResult:
         raise NatmetricInputError(f"unknown brick parameter(s) {sorted(unknown)}")
     p = {**DEFAULTS, **params}
     for name, val in p.items():
-        if not (math.isfinite(val) and val > 0):
-            raise NatmetricInputError(f"{name} must be a finite number > 0, got {val}")
+        if isinstance(val, bool) or not isinstance(val, int | float | np.number):
+            raise NatmetricInputError(f"{name} must be a number, got {val!r}")
+        low, high = RANGES.get(name, (0.0, math.inf))
+        if not (math.isfinite(val) and low < val <= high):
+            raise NatmetricInputError(f"{name} must be in ({low}, {high}], got {val}")
+    t_turn = (math.pi / 2) / p["tilt_rate"]
+    check_steps(2 * t_turn, DT, f"tilt_rate {p['tilt_rate']} (a cycle of {2 * t_turn:.3g})")
     if variant == "coulomb":
         return coulomb(p["mu_s"])
     k, integrate = _integrator(variant)
@@ -150,7 +160,7 @@ def run_brick(variant: str, **params: float) -> BrickResult:
         float(xs[-1]),
         float(xn[-1]) if xn is not None else None,
         float(xs[-1] - xn[-1]) if xn is not None else None,
-        _loop_area(theta, xs) if ok else float("nan"),
+        _loop_area(theta, xs) if ok else None,
         theta,
         xs,
         xn,

@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 import math
 
-from natmetric.studies.figures import require_matplotlib
+from natmetric.errors import NatmetricInputError
+from natmetric.studies.figures import plot_target
 
 
 def cmd_shear(args: argparse.Namespace) -> int:
@@ -13,8 +14,13 @@ def cmd_shear(args: argparse.Namespace) -> int:
 
     from natmetric.scenes.shear.flow import bingham_table, run_shear
 
+    if args.stress is not None and (args.rate is not None or args.table):
+        raise NatmetricInputError("--stress imposes the stress: give it without --rate or --table")
+    if args.table and args.rate is not None:
+        raise NatmetricInputError("--table runs its own range of rates: give it without --rate")
+    rate = 0.1 if args.rate is None else args.rate
     if args.plot:
-        require_matplotlib()
+        plot_target(args.plot)
         from natmetric.scenes.shear.figures import fig_shear
         from natmetric.scenes.shear.flow import run_stress
 
@@ -28,7 +34,7 @@ def cmd_shear(args: argparse.Namespace) -> int:
         r = run_stress(args.stress, args.yield_)
         print(json.dumps(r.summary()) if args.json else r.summary())
         return 0
-    results = bingham_table(args.yield_) if args.table else [run_shear(args.rate, args.yield_)]
+    results = bingham_table(args.yield_) if args.table else [run_shear(rate, args.yield_)]
     if args.json:
         out = [r.summary() for r in results]
         print(json.dumps(out if args.table else out[0]))
@@ -51,7 +57,7 @@ def cmd_shear(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add ``shear`` to the command line's subparsers."""
     sh = sub.add_parser("shear", help="steady simple shear against Bingham's law")
-    sh.add_argument("--rate", type=float, default=0.1, help="shear rate in 1/tau0")
+    sh.add_argument("--rate", type=float, default=None, help="shear rate in 1/tau0 (0.1)")
     sh.add_argument("--yield", dest="yield_", type=float, default=0.3, help="sigma_Y / S")
     sh.add_argument(
         "--table",

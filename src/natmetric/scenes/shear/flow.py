@@ -18,7 +18,7 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.numerics.problem import OK, STATUS, OdeProblem
+from natmetric.numerics.problem import OK, STATUS, OdeProblem, check_steps
 
 DT = 0.005  # tau0; RK4
 STEADY_TOLERANCE = 1e-9  # relative change of sigma~ over the last tau0
@@ -68,6 +68,7 @@ def run_shear(shear_rate: float, yield_: float, t_end: float | None = None) -> S
         raise NatmetricInputError(f"--yield (sigma_Y/S) must be in [0, 1), got {yield_}")
     if t_end <= 0:
         raise NatmetricInputError(f"--t-end must be > 0, got {t_end}")
+    check_steps(t_end, DT, f"--rate {shear_rate} (t_end = {t_end:.3g} tau0)")
     k, integrate = _kernel()
     n_steps = math.ceil(t_end / DT)
     every = round(1.0 / DT)

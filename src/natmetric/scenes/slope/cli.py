@@ -9,7 +9,7 @@ from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
 from natmetric.studies.executors import jobs_arg
-from natmetric.studies.figures import require_matplotlib
+from natmetric.studies.figures import plot_target, require_matplotlib
 
 
 def derive_slope_json() -> dict:
@@ -127,7 +127,7 @@ def cmd_slope(args: argparse.Namespace) -> int:
 
     case = case_from(args)
     if args.plot:
-        require_matplotlib()
+        plot_target(args.plot)
     early = tuple(t for t in (5, 10, 25, 50) if t < case.t_end)
     panel_times = (*early, case.t_star, 0.5 * (case.t_star + case.t_end), case.t_end)
     result = run_slope(case, snapshot_times=panel_times)
@@ -245,7 +245,7 @@ def cmd_convergence(args: argparse.Namespace) -> int:
                 print(f"at --accuracy {DEFAULT_ACCURACY}, 40 other cases: {k} = {v}")
         return 0
     if args.plot:
-        require_matplotlib()
+        plot_target(args.plot)
     points = cv.study()
     order = cv.orders(points)
     if args.plot:
@@ -273,7 +273,12 @@ def cmd_paper(args: argparse.Namespace) -> int:
     from natmetric.scenes.slope.paper import reproduce
 
     require_matplotlib()
-    report = reproduce(Path(args.out), quick=args.quick, jobs=args.jobs)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise NatmetricInputError(f"--out {out} is a file; give a folder (made if missing)")
+    if not out.parent.is_dir():
+        raise NatmetricInputError(f"--out {out}: the folder {out.parent} does not exist")
+    report = reproduce(out, quick=args.quick, jobs=args.jobs)
     for fig, numbers in report.items():
         print(f"\n{fig}:")
         for k, v in numbers.items():

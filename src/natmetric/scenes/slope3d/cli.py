@@ -6,7 +6,7 @@ import argparse
 
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.slope.cli import case_arguments, case_from, fmt
-from natmetric.studies.figures import require_matplotlib
+from natmetric.studies.figures import plot_target
 
 
 def cmd_slope3d(args: argparse.Namespace) -> int:
@@ -14,8 +14,10 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
 
     from natmetric.scenes.slope3d.flow import run_slope3d, table
 
+    if args.plot and not args.table:
+        raise NatmetricInputError("--plot draws the --table figure: add --table")
     if args.plot:
-        require_matplotlib()
+        plot_target(args.plot)
     if args.table:
         rows = table(lambda f, y: case_from(args, forcing=f, yield_=y))
         if args.plot:
