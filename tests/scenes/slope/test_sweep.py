@@ -32,7 +32,10 @@ def test_csv_cases_are_read(tmp_path):
 @pytest.mark.parametrize(
     ("text", "match"),
     [
-        ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10\n1,x,0.3,5,10\n", "line 3: forcing = .x. is not a number"),
+        (
+            "h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10\n1,x,0.3,5,10\n",
+            "line 3: forcing = .x. is not a number",
+        ),
         ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5\n", "line 2: missing value"),
         ("h,forcing,yield,t_star,t_end\n-1,0.2,0.3,5,10\n", "line 2: --h"),
         ("h,forcing,yield,t_star,t_end,colour\n1,0.2,0.3,5,10,red\n", "unknown column"),
