@@ -68,21 +68,11 @@ REFUSED = {
 def test_bad_input_exits_2_with_one_line_and_writes_nothing(argv, words, tmp_path, capsys,
                                                             monkeypatch):  # fmt: skip
     monkeypatch.chdir(tmp_path)
-    with pytest.raises(SystemExit) if "--jobs" in words else _nothing() as raised:
-        code = main(argv)
-    code = raised.value.code if "--jobs" in words else code
+    code = main(argv)
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2
     assert words in err[-1] and "Traceback" not in "\n".join(err)
     assert list(tmp_path.iterdir()) == []  # nothing written
-
-
-class _nothing:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        return False
 
 
 @pytest.mark.parametrize(

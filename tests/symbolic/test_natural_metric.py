@@ -103,3 +103,17 @@ def test_the_scaled_family_is_accepted_on_those_labels_and_reaches_g_at_rest():
     nat = NaturalMetric.from_matrix(D0 * paper_g1(a, b).matrix * D0, (a, b), geometry=geom)
     rest = nat.matrix.subs({a: 0, b: 0})
     assert compare(rest, sp.diag(1, 4)).equal  # g of the labels with X = 0
+
+
+def test_malformed_metrics_labels_and_dimensions_are_clear_errors():
+    from natmetric import LabelCountError, MetricShapeError
+
+    with pytest.raises(MetricShapeError, match="one length"):
+        NaturalMetric.from_matrix([[1, 0], [0]])
+    with pytest.raises(MetricShapeError, match="list of rows"):
+        NaturalMetric.from_matrix(2.0)
+    x, y = sp.symbols("x y")
+    with pytest.raises(LabelCountError, match="sympy Symbols"):
+        LagrangianMap([x, y], labels=[1, 2])
+    with pytest.raises(LabelCountError, match="1, 2 or 3"):
+        ldlt(2.0)

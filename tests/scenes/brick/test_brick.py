@@ -56,3 +56,21 @@ def test_brick_kernels_are_generated_and_fresh():
     names = [t.module for t in committed.targets()]
     assert "brick_bingham_kernel" in names and "brick_unified_kernel" in names
     assert committed.stale() == []
+
+
+def test_a_brick_summary_is_valid_json_whatever_the_run_gave():
+    """A value that is not finite becomes null (JSON has no NaN), its status says why."""
+    from natmetric.scenes.brick.flow import BrickResult
+
+    r = BrickResult("bingham", "runaway", 0, float("inf"), float("nan"), None, None,
+                    np.zeros(1), np.zeros(1), None)  # fmt: skip
+    text = json.dumps(r.summary(), allow_nan=False)
+    assert json.loads(text)["x_final"] is None and json.loads(text)["status"] == "runaway"
+
+
+@pytest.mark.parametrize(
+    ("param", "value"), [("tilt_rate", 1e300), ("tilt_rate", 1e-300), ("mu_s", 1e308), ("T_Y", 0)]
+)
+def test_brick_parameters_outside_their_range_are_refused(param, value):
+    with pytest.raises(NatmetricInputError, match=param):
+        run_brick("unified" if param == "mu_s" else "bingham", **{param: value})
