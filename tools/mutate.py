@@ -306,10 +306,27 @@ MUTATIONS = (
     Mutation(
         "resume-keys",
         f"{SRC}/scenes/slope/sweep.py",
-        "todo = [c for c in cases if case_key(c) not in done]",
-        "todo = list(cases)",
-        "--resume runs the finished cases again (duplicate rows)",
+        "todo = [(k, (c, settle)) for k, c in unique if k not in finished]",
+        "todo = [(k, (c, settle)) for k, c in unique]",
+        "--resume runs the finished cases again",
         ("tests/scenes/slope/test_sweep.py",),
+    ),
+    Mutation(
+        "store-key-rounded",
+        f"{SRC}/scenes/slope/sweep.py",
+        "return case_key(case_values(c, settle))",
+        "return case_key({k: round(v, 6) if isinstance(v, float) else v "
+        "for k, v in case_values(c, settle).items()})",
+        "case keys rounded: nearby inputs merged into one case",
+        ("tests/scenes/slope/test_sweep_guarantees.py",),
+    ),
+    Mutation(
+        "store-replaces-finished",
+        f"{SRC}/studies/store.py",
+        "if old is not None and old[0] == DONE:",
+        "if old is not None and old[0] == 'never':",
+        "a finished case overwritten by a later put",
+        ("tests/studies/test_store.py",),
     ),
     # --- declared scenes ---
     Mutation(
