@@ -180,14 +180,18 @@ def test_the_python_api_checks_types():
     max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
 @given(st.text(alphabet="hforcingyieldtsaenc_,.0123456789-+e\n \"'x", max_size=120))
-def test_any_csv_text_is_read_or_refused_with_a_clear_error(tmp_path, text):
-    """Property: a sweep file never ends in anything but cases or a NatmetricInputError."""
+def test_any_csv_text_is_read_or_refused_with_a_clear_error(tmp_path, capsys, text):
+    """Property: a sweep file gives cases, or exit 2 with one line and nothing written."""
     path = tmp_path / "c.csv"
     path.write_text(text)
     try:
         cases_from_csv(path)
     except NatmetricInputError as exc:
         assert "\n" not in str(exc)
+        capsys.readouterr()
+        assert main(["sweep", str(path), "--out", str(tmp_path / "o.csv")]) == 2
+        assert len(capsys.readouterr().err.strip().splitlines()) == 1
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["c.csv"]
 
 
 @settings(

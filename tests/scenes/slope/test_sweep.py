@@ -160,12 +160,14 @@ def test_a_case_whose_worker_dies_is_retried(tmp_path):
 def test_a_dask_cluster_writes_the_same_csv_as_a_local_run(tmp_path):
     distributed = pytest.importorskip("distributed")
     cases = _quick_cases(4)
+    cases.append(cases[1])  # a duplicated input row: one row on both
     run_sweep(cases, tmp_path / "local.csv", jobs=2)
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster:
         run_sweep(cases, tmp_path / "dask.csv", scheduler=cluster.scheduler_address)
     assert _without_timing(tmp_path / "dask.csv") == _without_timing(tmp_path / "local.csv")
+    assert len(_without_timing(tmp_path / "local.csv")) == 4
 
 
 def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
