@@ -60,8 +60,6 @@ def cmd_verify(args: argparse.Namespace) -> int:
         raise NatmetricInputError(
             f"--topic: unknown topic(s) {', '.join(unknown)}; valid: {', '.join(topics)}"
         )
-    if args.jobs < 1:
-        raise NatmetricInputError(f"--jobs must be >= 1, got {args.jobs}")
     t0 = time.perf_counter()
     summary: list[tuple[str, str, bool, float]] = []
     show = not args.brief

@@ -18,6 +18,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -30,7 +31,7 @@ CONNECT_TIMEOUT = 10
 
 
 class Interrupted(BaseException):
-    """The sweep got SIGINT or SIGTERM (``signum``); its finished cases are stored."""
+    """The sweep got SIGTERM (``signum``); its finished cases are stored."""
 
     def __init__(self, signum: int) -> None:
         super().__init__(signal.Signals(signum).name)
@@ -95,7 +96,7 @@ def _end_with_parent(parent: int) -> None:
 
     def watch() -> None:
         while True:
-            threading.Event().wait(POLL)
+            time.sleep(POLL)
             try:
                 os.kill(parent, 0)
             except ProcessLookupError:
@@ -274,18 +275,13 @@ def run_dask(
 
 
 def signals_raise() -> Callable[[], None]:
-    """Make SIGTERM (and SIGINT) raise :class:`Interrupted` in the main thread; returns
-    the function that puts the old handlers back."""
+    """Make SIGTERM raise :class:`Interrupted` in the main thread (Ctrl-C already raises
+    KeyboardInterrupt); returns the function that puts the old handler back."""
     if threading.current_thread() is not threading.main_thread():
         return lambda: None
 
     def handler(signum, _frame):
         raise Interrupted(signum)
 
-    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
-
-    def restore() -> None:
-        for s, h in old.items():
-            signal.signal(s, h)
-
-    return restore
+    old = signal.signal(signal.SIGTERM, handler)
+    return lambda: signal.signal(signal.SIGTERM, old)

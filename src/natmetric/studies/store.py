@@ -16,6 +16,7 @@ it ends; a second sweep on the same store is refused with a clear message.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import math
@@ -152,17 +153,16 @@ class SweepStore:
             if got is not None:
                 yield json.loads(got[0])
 
-    def _transaction(self):
-        db = self.db
-
-        class _Tx:
-            def __enter__(self):
-                db.execute("BEGIN IMMEDIATE")
-
-            def __exit__(self, exc_type, *_):
-                db.execute("COMMIT" if exc_type is None else "ROLLBACK")
-
-        return _Tx()
+    @contextlib.contextmanager
+    def _transaction(self) -> Iterator[None]:
+        """One write transaction: committed when the block ends, rolled back if it raises."""
+        self.db.execute("BEGIN IMMEDIATE")
+        try:
+            yield
+        except BaseException:
+            self.db.execute("ROLLBACK")
+            raise
+        self.db.execute("COMMIT")
 
 
 def write_csv_atomic(path: Path, columns: Sequence[str], rows: Iterable[dict]) -> int:

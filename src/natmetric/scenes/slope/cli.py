@@ -151,7 +151,6 @@ def fmt(v) -> str:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from natmetric.scenes.slope.sweep import (
         SweepError,
-        check_jobs,
         check_output,
         check_scheduler,
         load_cases,
@@ -163,12 +162,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     if (args.source is None) == (args.preset is None):
         raise NatmetricInputError("give a source file or --preset NAME (one of them)")
-    if args.jobs is not None:
-        check_jobs(args.jobs)
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
         if args.jobs is not None:
             raise NatmetricInputError("--jobs is for local workers; a --scheduler has its own")
+    # the output and the cluster's address are checked before the cases are loaded
     sources = [Path(args.source)] if args.source else []
     out = check_output(Path(args.out), sources)
     # validates every case before anything runs
