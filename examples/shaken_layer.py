@@ -22,7 +22,7 @@ out = Path(args.out)
 table = out.with_suffix(".csv")
 run_sweep(preset("shake-quick" if args.quick else "shake"), table)
 rows = read_results(table)
-fig_shake(rows, str(out))
+fig_shake(rows).savefig(out, dpi=110)
 for w in sorted({r["omega"] for r in rows}):
     yielded = sorted(r["forcing"] for r in rows if r["omega"] == w and r["alpha_max_residual"] > 0)
     print(f"omega = {w:g}: residual alpha from amplitude {yielded[0] if yielded else 'none'}")

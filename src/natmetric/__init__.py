@@ -1,17 +1,25 @@
 """natmetric: Lagrangian continuum mechanics on a relaxing natural metric.
 
-The model is Ooshida's elastoplastic paste (arXiv:0804.0966): stress from the
+The model is T. Ooshida's elastoplastic paste (arXiv:0804.0966): stress from the
 difference between the Euclidean metric g and a natural metric g_nat that
-relaxes toward an isotropic tensor above a yield threshold.  A user declares
-a scene and natmetric derives its law, generates its kernel and integrates it:
+relaxes toward an isotropic tensor above a yield threshold.  The slope flow of
+the paper's section IV is built in; a user declares any other scene and
+natmetric derives its law, generates its kernel and integrates it::
 
     import natmetric as nm
-    scene = nm.Scene(...)            # labels, map r(xi, t), state, law, params, ...
-    law = nm.derive(scene)           # the derived rates, each step checked
-    result = nm.run(scene, {...})    # status, regime, observables
 
-The names below load on first use, so ``import natmetric`` stays light (the
-slope's command line loads no sympy).
+    case = nm.SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=50, t_end=100)
+    result = nm.run_slope(case, history_every=1.0)   # observables (section IV E)
+    ds = result.to_dataset()                         # xarray: alpha, sigma, U on (time, zeta)
+    table = nm.sweep(nm.preset("paper-a2-quick"))    # pandas DataFrame, one row per case
+
+    scene = nm.get_scene("slope")                    # or nm.Scene(...) of your own
+    law = nm.derive(scene)                           # the derived rates, each step checked
+    run = nm.run(scene, {"h": 2.0})                  # status, regime, observables
+
+Units are those of section IV D: stress S, time tau0 = eta_p/S, length
+l0 = eta_p/sqrt(rho S).  The names below load on first use, so
+``import natmetric`` stays light.
 """
 
 from __future__ import annotations
@@ -31,7 +39,7 @@ from natmetric.errors import (
 
 __version__ = "0.1.0"
 
-#: public name -> (module, attribute)
+#: public name -> (module, attribute); attribute None: the module itself
 _LAZY = {
     "Scene": ("natmetric.scenes.base", "Scene"),
     "Param": ("natmetric.scenes.base", "Param"),
@@ -51,6 +59,16 @@ _LAZY = {
     "get_scene": ("natmetric.scenes.registry", "get_scene"),
     "register": ("natmetric.scenes.registry", "register"),
     "SceneEntry": ("natmetric.scenes.entry", "SceneEntry"),
+    "SlopeCase": ("natmetric.scenes.slope.flow", "SlopeCase"),
+    "SlopeResult": ("natmetric.scenes.slope.flow", "SlopeResult"),
+    "run_slope": ("natmetric.scenes.slope.flow", "run_slope"),
+    "sweep": ("natmetric.scenes.slope.sweep", "sweep"),
+    "preset": ("natmetric.scenes.slope.sweep", "preset"),
+    "load_cases": ("natmetric.scenes.slope.sweep", "load_cases"),
+    "load_results": ("natmetric.scenes.slope.sweep", "load_results"),
+    "to_parquet": ("natmetric.scenes.slope.sweep", "to_parquet"),
+    "to_netcdf": ("natmetric.studies.dataset", "to_netcdf"),
+    "plots": ("natmetric.studies.plots", None),
 }
 
 __all__ = [
@@ -70,7 +88,7 @@ __all__ = [
 def __getattr__(name: str):
     if name in _LAZY:
         module, attr = _LAZY[name]
-        value = getattr(import_module(module), attr)
+        value = import_module(module) if attr is None else getattr(import_module(module), attr)
         globals()[name] = value
         return value
     raise AttributeError(f"module 'natmetric' has no attribute {name!r}")

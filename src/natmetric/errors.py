@@ -4,7 +4,16 @@ from __future__ import annotations
 
 
 class NatmetricInputError(ValueError):
-    """Base class for every bad-input error natmetric raises."""
+    """Base class for every bad-input error natmetric raises.
+
+    The message names parameters as Python does (``yield_``, ``t_end``);
+    ``parameters`` lists the names it mentions, so that the command line can say
+    them as its flags (``--yield``, ``--t-end``) instead.
+    """
+
+    def __init__(self, message: str, parameters: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.parameters = tuple(parameters)
 
 
 class SingularMapError(NatmetricInputError):

@@ -43,6 +43,6 @@ def test_guarded_turns_an_exception_into_one_line():
 
 @pytest.mark.parametrize("bad", [0, -3, True, 1.5, "2"])
 def test_jobs_is_a_positive_integer(bad):
-    with pytest.raises(ValueError, match="--jobs"):
+    with pytest.raises(ValueError, match="jobs must"):
         check_jobs(bad)
     assert check_jobs(2) == 2 and jobs_arg("3") == 3

@@ -18,7 +18,9 @@ import argparse
 import contextlib
 import importlib
 import io
+import logging
 import os
+import re
 import sys
 import time
 from collections.abc import Sequence
@@ -204,9 +206,12 @@ def cmd_derive(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     from natmetric.studies.executors import jobs_arg
 
+    from natmetric import __version__
+
     parser = argparse.ArgumentParser(
         prog="natmetric", description="Lagrangian continuum mechanics on a relaxing natural metric."
     )
+    parser.add_argument("--version", action="version", version=f"natmetric {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="check every derivation of the paper, by equation label")
     v.add_argument("--topic", action="append", help="run only this topic (repeatable)")
@@ -252,8 +257,41 @@ def build_parser() -> argparse.ArgumentParser:
     for entry in entries().values():  # each scene adds its own subcommands
         if entry.commands:
             resolve(entry.commands)(sub)
-
+    for command in sub.choices.values():  # -q / -v on every command
+        quiet = command.add_mutually_exclusive_group()
+        quiet.add_argument("-q", "--quiet", action="count", default=0,
+                           help="print only the results and warnings (no progress)")
+        quiet.add_argument("-v", "--verbose", action="count", default=0,
+                           help="say more about what is done")  # fmt: skip
     return parser
+
+
+def in_flags(exc: NatmetricInputError, parser: argparse.ArgumentParser, aliases=None) -> str:
+    """The error's message with each parameter it names (its Python name) said as the
+    command's flag: ``yield_`` -> ``--yield``; ``aliases`` maps a Python name to the
+    flag's dest where they differ (``shear_rate`` -> ``rate``)."""
+    aliases = aliases or {}
+    flags = {a.dest: max(a.option_strings, key=len)
+             for a in parser._actions if a.option_strings}  # fmt: skip
+    text = str(exc)
+    for name in exc.parameters:
+        flag = flags.get(aliases.get(name, name))
+        if flag:
+            text = re.sub(rf"(?<![\w-]){re.escape(name)}(?!\w)", flag, text)
+    return text
+
+
+def configure_logging(verbosity: int) -> None:
+    """natmetric's log on stderr: warnings with -q, progress and notes by default, the
+    details with -v."""
+    level = {-1: logging.WARNING, 0: logging.INFO}.get(verbosity, logging.DEBUG)
+    log = logging.getLogger("natmetric")
+    log.handlers.clear()
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    log.addHandler(handler)
+    log.setLevel(level)
+    log.propagate = False
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -262,10 +300,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help (0) or a usage error (2), already printed
         return int(exc.code or 0)
+    configure_logging(args.verbose - args.quiet if args.verbose or args.quiet else 0)
     try:
         return args.func(args)
     except NatmetricInputError as exc:  # bad input: exit 2, one line, nothing written
-        print(f"natmetric {args.command}: error: {exc}", file=sys.stderr)
+        sub = parser._subparsers._group_actions[0].choices[args.command]  # type: ignore[union-attr]
+        text = in_flags(exc, sub, getattr(args, "flag_aliases", None))
+        print(f"natmetric {args.command}: error: {text}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # Ctrl-C: exit 130, no traceback
         print(f"natmetric {args.command}: interrupted", file=sys.stderr)

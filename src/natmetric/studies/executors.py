@@ -43,7 +43,7 @@ def check_jobs(jobs) -> int:
     from natmetric.errors import NatmetricInputError
 
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise NatmetricInputError(f"--jobs must be an integer >= 1, got {jobs!r}")
+        raise NatmetricInputError(f"jobs must be an integer >= 1, got {jobs!r}", ("jobs",))
     return jobs
 
 
@@ -215,7 +215,7 @@ def connect(address: str):
         from distributed import Client
     except ImportError:
         raise NatmetricInputError(
-            "--scheduler needs Dask distributed: pip install 'natmetric[cluster]'"
+            "scheduler needs Dask distributed: pip install 'natmetric[cluster]'", ("scheduler",)
         ) from None
     try:
         return Client(address, timeout=f"{CONNECT_TIMEOUT}s")

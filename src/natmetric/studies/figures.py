@@ -35,27 +35,41 @@ def plot_target(path: str | Path) -> Path:
     return path
 
 
-def pyplot():
-    """matplotlib's pyplot on the Agg backend (files only, no screen)."""
+def axes_for(ax, nrows: int = 1, ncols: int = 1, figsize=(5.5, 4.2)):
+    """(Figure, axes): the caller's ``ax`` (one Axes, or an array of nrows x ncols) and
+    its figure, or a new Figure that belongs to no pyplot state (so the backend and
+    any notebook's inline plotting are left as they are).  ``axes`` is one Axes for
+    1 x 1 and a flat array otherwise."""
+    import numpy as np
+
+    if ax is None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize, layout="tight")
+        axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
+    else:
+        axes = np.atleast_1d(np.asarray(ax, dtype=object)).ravel()
+        if axes.size != nrows * ncols:
+            raise NatmetricInputError(f"ax: give {nrows * ncols} Axes for this figure, got {axes.size}")
+        fig = axes[0].figure
+    return fig, (axes[0] if nrows * ncols == 1 else axes)
+
+
+def save(fig, path: str | Path) -> None:
+    """Write a figure to ``path`` (its format from the suffix)."""
+    fig.savefig(path, dpi=110)
+
+
+def colormap(name: str):
+    """A matplotlib colormap by name, without pyplot."""
     import matplotlib
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def save(plt, fig, path: str) -> None:
-    """Lay out, write (PNG) and close a figure."""
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return matplotlib.colormaps[name]
 
 
 def markers(ax, rows, x_of, y_of, cmap_name="viridis"):
-    import matplotlib.pyplot as plt
-
-    cmap = plt.get_cmap(cmap_name)
+    """The sweep's points: colour and size by sigma_Y/S, circles T* <= 100, triangles above."""
+    cmap = colormap(cmap_name)
     for r in rows:
         color = cmap((r["yield"] - 0.05) / 0.25)
         marker = "o" if r["t_star"] <= 100 else "^"

@@ -99,7 +99,7 @@ class SweepStore:
             got = self.db.execute("SELECT value FROM meta WHERE name = 'writer'").fetchone()
             raise StoreBusyError(
                 f"{self.path} is in use by another sweep ({got[0] if got else 'running'}); "
-                "wait for it to finish, or give another --out"
+                "wait for it to finish, or write to another file"
             ) from None
         self._lock_fh = fh
         with self._transaction():

@@ -46,7 +46,7 @@ def test_shear_cli_and_bad_input(capsys):
     data = json.loads(capsys.readouterr().out)
     assert data["steady"] and data["sigma"] > 0.1
     assert main(["shear", "--rate", "0", "--yield", "0.1"]) == 2
-    with pytest.raises(NatmetricInputError, match="--yield"):
+    with pytest.raises(NatmetricInputError, match="yield_"):
         run_shear(0.1, 1.2)
 
 

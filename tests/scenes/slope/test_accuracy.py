@@ -27,7 +27,7 @@ def test_cells_grow_as_the_target_tightens_and_thick_unsteady_layers_need_more()
 
 @pytest.mark.parametrize("tol", [0.0, -1.0, 0.9, float("nan")])
 def test_bad_accuracy_is_refused(tol):
-    with pytest.raises(NatmetricInputError, match="--accuracy"):
+    with pytest.raises(NatmetricInputError, match="accuracy"):
         cells_for(1.0, tol)
 
 

@@ -68,11 +68,11 @@ def test_fig_a1_near_yield_the_spatial_max_is_a_frozen_band_and_the_wall_is_late
     # wall approaches (z3) on the diverging relaxation time, and the criterion on
     # the wall series says so.  Four times longer, the wall is within 1 %.
     case = SlopeCase(h=4, forcing=0.051, yield_=0.05, t_star=100, t_end=100)
-    r = run_slope(case)
+    r = run_slope(case, snapshot_times=(75.0,))
     zeta_y, z4 = steady_prediction(case)
     assert r.forced_steady and r.alpha_max_forced / z4 - 1 > 0.1
     assert not r.wall_steady and not r.flow_steady
-    k = list(r.snapshot_times).index(75.0)
+    k = list(r.requested_times).index(75.0)
     assert r.zeta[r.snapshots[k, 0].argmax()] > zeta_y  # the maximum is above yield
     late = run_slope(SlopeCase(h=4, forcing=0.051, yield_=0.05, t_star=400, t_end=400))
     assert late.wall_steady and abs(late.alpha_wall_forced / z4 - 1) < 0.01
@@ -111,8 +111,8 @@ def test_above_S_the_layer_keeps_accelerating_by_the_momentum_balance(forcing):
     the wall cannot hold more than about S, so the layer's momentum grows at about
     forcing - 1 (the runaway regime is the run's own outcome, not only its input)."""
     r = run_slope(SlopeCase(h=2, forcing=forcing, yield_=0.3, t_star=100, t_end=200),
-                  snapshot_times=(50.0,))  # fmt: skip
-    times = list(r.snapshot_times)
+                  snapshot_times=(50.0, 75.0))  # fmt: skip
+    times = list(r.requested_times)
     a, b = times.index(50.0), times.index(75.0)
     growth = np.trapezoid(r.snapshots[b][2], r.zeta) - np.trapezoid(r.snapshots[a][2], r.zeta)
     assert r.status == "ok" and not r.flow_steady
@@ -159,13 +159,13 @@ def test_the_switch_off_at_T_star_is_the_declared_slopes(example_scenes):
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"h": 0}, "--h"),
-        ({"h": -1}, "--h"),
-        ({"forcing": -0.1}, "--forcing"),
-        ({"yield_": -0.1}, "--yield"),
+        ({"h": 0}, "^h "),
+        ({"h": -1}, "^h "),
+        ({"forcing": -0.1}, "^forcing "),
+        ({"yield_": -0.1}, "^yield_ "),
         ({"yield_": 1.0}, "sigma_Y < S"),
-        ({"t_star": 300}, "--t-star"),
-        ({"cells": 3}, "--cells"),
+        ({"t_star": 300}, "t_end must be >= t_star"),
+        ({"cells": 3}, "^cells "),
         ({"cfl": 1.2}, "stability"),
         ({"h": float("inf")}, "finite"),
         ({"forcing": float("nan")}, "finite"),
@@ -247,8 +247,8 @@ def test_the_steady_flow_lasts_until_T_star_and_stops_after():
     """In steady yield flow the velocity profile at 0.97 T* is the one at 3T*/4 (the flow is
     still driven), and a short while after T* the surface has slowed (gravity is off)."""
     case = SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=100, t_end=110)
-    r = run_slope(case, snapshot_times=(97.0, 104.0))
-    times = list(r.snapshot_times)
+    r = run_slope(case, snapshot_times=(75.0, 97.0, 104.0))
+    times = list(r.requested_times)
     steady, late, after = (r.snapshots[times.index(t)][2] for t in (75.0, 97.0, 104.0))
     assert np.abs(late - steady).max() < 1e-3 * np.abs(steady).max()
     assert after[-1] < 0.9 * steady[-1]

@@ -29,7 +29,7 @@ def test_cfl_at_the_limit_is_stable_over_ten_thousand_steps():
 
 
 def test_cfl_above_the_limit_is_refused():
-    with pytest.raises(NatmetricInputError, match="--cfl"):
+    with pytest.raises(NatmetricInputError, match="cfl"):
         SlopeCase(h=2, forcing=0.6, yield_=0.3, cfl=1.01)
 
 

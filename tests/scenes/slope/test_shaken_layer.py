@@ -47,7 +47,7 @@ def test_steady_slope_is_unchanged_by_the_schedule_machinery():
 
 
 def test_bad_omega_and_the_preset():
-    with pytest.raises(NatmetricInputError, match="--omega"):
+    with pytest.raises(NatmetricInputError, match="omega"):
         SlopeCase(h=1, forcing=0.1, yield_=0.3, omega=-1)
     cases = preset("shake-quick")
     assert cases and all(c.omega > 0 for c in cases)

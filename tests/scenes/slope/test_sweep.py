@@ -37,7 +37,7 @@ def test_csv_cases_are_read(tmp_path):
             "line 3: forcing = .x. is not a number",
         ),
         ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5\n", "line 2: missing value"),
-        ("h,forcing,yield,t_star,t_end\n-1,0.2,0.3,5,10\n", "line 2: --h"),
+        ("h,forcing,yield,t_star,t_end\n-1,0.2,0.3,5,10\n", "line 2: h "),
         ("h,forcing,yield,t_star,t_end,colour\n1,0.2,0.3,5,10,red\n", "unknown column"),
         ("h,forcing,yield,t_star,t_end\n1,0.2,0.3,5,10,7\n", "more values than columns"),
         ("", "empty file"),
@@ -57,7 +57,7 @@ def test_toml_grid_is_the_cartesian_product(tmp_path):
     )
     assert len(cases_from_toml(p)) == 6
     p.write_text("[grid]\nh = [1]\nforcing = [2.0]\nyield = 1.5\nt_star = 5\nt_end = 10\n")
-    with pytest.raises(NatmetricInputError, match="grid point 1: --yield"):
+    with pytest.raises(NatmetricInputError, match="grid point 1: yield "):
         cases_from_toml(p)
 
 
@@ -174,7 +174,7 @@ def test_sweep_accuracy_picks_the_cells_per_case(tmp_path):
     coarse = load_cases("paper-quick", accuracy=0.1)
     fine = load_cases("paper-quick", accuracy=0.01)
     assert all(a.cells < b.cells for a, b in zip(coarse, fine, strict=True))
-    with pytest.raises(NatmetricInputError, match="--accuracy"):
+    with pytest.raises(NatmetricInputError, match="accuracy"):
         load_cases("paper-quick", accuracy=0.0)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from natmetric.studies.figures import plot_target
+from natmetric.studies.figures import plot_target, save
 
 
 def cmd_brick(args: argparse.Namespace) -> int:
@@ -24,7 +24,7 @@ def cmd_brick(args: argparse.Namespace) -> int:
     if args.plot:
         from natmetric.scenes.brick.figures import fig_h
 
-        fig_h(results, args.plot)
+        save(fig_h(results), args.plot)
     if args.json:
         out = [r.summary() for r in results]
         print(json.dumps(out[0] if len(out) == 1 else out))

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from natmetric.studies.figures import pyplot, save
+from natmetric.studies.figures import axes_for
 
 
-def fig_h(results: list, path: str) -> None:
-    """x against theta, forward (solid) and backward (broken), x_nat in red: the paper's Fig. H."""
-    plt = pyplot()
-    fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), squeeze=False)
-    for ax, r in zip(axes[0], results, strict=True):
+def fig_h(results: list, ax=None):
+    """x against theta, forward (solid) and backward (broken), x_nat in red: the paper's
+    Fig. H, one panel (Axes in ``ax``) per result; returns the Figure."""
+    fig, axes = axes_for(ax, 1, len(results), figsize=(4.2 * len(results), 3.6))
+    for ax, r in zip(np.atleast_1d(axes), results, strict=True):
         turn = int(np.argmax(r.theta))
         ax.plot(r.theta[: turn + 1], r.x[: turn + 1], "k-", lw=1, label="x, theta rising")
         ax.plot(r.theta[turn:], r.x[turn:], "k--", lw=1, label="x, theta falling")
@@ -26,4 +26,4 @@ def fig_h(results: list, path: str) -> None:
             fontsize=9,
         )
         ax.legend(fontsize=7)
-    save(plt, fig, path)
+    return fig

@@ -117,7 +117,7 @@ def run_brick(variant: str, **params: float) -> BrickResult:
     """One cycle of theta: 0 -> pi/2 -> 0 for the chosen variant (see module docstring)."""
     if variant not in VARIANTS:
         raise NatmetricInputError(
-            f"--variant must be one of {', '.join(VARIANTS)}, got {variant!r}"
+            f"variant must be one of {', '.join(VARIANTS)}, got {variant!r}", ("variant",)
         )
     unknown = set(params) - set(DEFAULTS)
     if unknown:

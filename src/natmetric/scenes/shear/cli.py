@@ -6,7 +6,7 @@ import argparse
 import math
 
 from natmetric.errors import NatmetricInputError
-from natmetric.studies.figures import plot_target
+from natmetric.studies.figures import plot_target, save
 
 
 def cmd_shear(args: argparse.Namespace) -> int:
@@ -25,9 +25,8 @@ def cmd_shear(args: argparse.Namespace) -> int:
         from natmetric.scenes.shear.flow import run_stress
 
         stresses = [run_stress(0.6 * k / 40, args.yield_) for k in range(41)]
-        fig_shear(
-            stresses, bingham_table(args.yield_, rates=(0.01, 0.03, 0.1, 0.2, 0.3)), args.plot
-        )
+        fig = fig_shear(stresses, bingham_table(args.yield_, rates=(0.01, 0.03, 0.1, 0.2, 0.3)))
+        save(fig, args.plot)
     if args.stress is not None:
         from natmetric.scenes.shear.flow import run_stress
 
@@ -72,4 +71,4 @@ def add_commands(sub) -> None:
     )
     sh.add_argument("--plot", metavar="FILE", help="draw the flow curve to FILE (PNG)")
     sh.add_argument("--json", action="store_true", help="JSON output")
-    sh.set_defaults(func=cmd_shear)
+    sh.set_defaults(func=cmd_shear, flag_aliases={"shear_rate": "rate"})

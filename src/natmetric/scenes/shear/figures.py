@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from natmetric.studies.figures import pyplot, save
+from natmetric.studies.figures import axes_for
 
 
-def fig_shear(stress_runs: list, rate_runs: list, path: str) -> None:
+def fig_shear(stress_runs: list, rate_runs: list, ax=None):
     """Flow curve of simple shear: shear rate against stress, imposed stress (line) and
-    imposed rate (points), with Bingham's law rate = (sigma - sigma_Y)/eta_p."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    imposed rate (points), with Bingham's law rate = (sigma - sigma_Y)/eta_p; returns
+    the Figure."""
+    fig, ax = axes_for(ax)
     ax.plot(
         [r.stress for r in stress_runs],
         [r.shear_rate for r in stress_runs],
@@ -34,4 +34,4 @@ def fig_shear(stress_runs: list, rate_runs: list, path: str) -> None:
     ax.set_ylabel(r"shear rate $\dot\gamma\,\tau_0$")
     ax.set_title(f"simple shear, sigma_Y/S = {y:g}", fontsize=9)
     ax.legend(fontsize=7)
-    save(plt, fig, path)
+    return fig

@@ -59,16 +59,18 @@ def run_shear(shear_rate: float, yield_: float, t_end: float | None = None) -> S
     if t_end is None and shear_rate > 0 and math.isfinite(shear_rate) and math.isfinite(yield_):
         t_end = 400.0 + 30.0 * max(yield_, 0.0) / shear_rate
     t_end = 400.0 if t_end is None else t_end
-    for name, v in (("--rate", shear_rate), ("--yield", yield_), ("--t-end", t_end)):
+    for name, v in (("shear_rate", shear_rate), ("yield_", yield_), ("t_end", t_end)):
         if not math.isfinite(v):
-            raise NatmetricInputError(f"{name} must be a finite number, got {v}")
+            raise NatmetricInputError(f"{name} must be a finite number, got {v}", (name,))
     if shear_rate <= 0:
-        raise NatmetricInputError(f"--rate (shear rate, 1/tau0) must be > 0, got {shear_rate}")
+        raise NatmetricInputError(
+            f"shear_rate (1/tau0) must be > 0, got {shear_rate}", ("shear_rate",)
+        )
     if not 0 <= yield_ < 1:
-        raise NatmetricInputError(f"--yield (sigma_Y/S) must be in [0, 1), got {yield_}")
+        raise NatmetricInputError(f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",))
     if t_end <= 0:
-        raise NatmetricInputError(f"--t-end must be > 0, got {t_end}")
-    check_steps(t_end, DT, f"--rate {shear_rate} (t_end = {t_end:.3g} tau0)")
+        raise NatmetricInputError(f"t_end must be > 0, got {t_end}", ("t_end",))
+    check_steps(t_end, DT, f"shear_rate {shear_rate} (t_end = {t_end:.3g} tau0)")
     k, integrate = _kernel()
     n_steps = math.ceil(t_end / DT)
     every = round(1.0 / DT)
@@ -142,13 +144,13 @@ class StressResult:
 
 def run_stress(stress: float, yield_: float, t_end: float = 2000.0) -> StressResult:
     """Hold sigma~ = ``stress`` from alpha = 0 and let alpha and the shear rate settle."""
-    for name, v in (("--stress", stress), ("--yield", yield_)):
+    for name, v in (("stress", stress), ("yield_", yield_)):
         if not math.isfinite(v):
-            raise NatmetricInputError(f"{name} must be a finite number, got {v}")
+            raise NatmetricInputError(f"{name} must be a finite number, got {v}", (name,))
     if not 0 <= stress < 1:
-        raise NatmetricInputError(f"--stress (sigma_xz/S) must be in [0, 1), got {stress}")
+        raise NatmetricInputError(f"stress (sigma_xz/S) must be in [0, 1), got {stress}", ("stress",))
     if not 0 <= yield_ < 1:
-        raise NatmetricInputError(f"--yield (sigma_Y/S) must be in [0, 1), got {yield_}")
+        raise NatmetricInputError(f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",))
     k, integrate, rate_of = _stress_kernel()
     n_steps = math.ceil(t_end / DT)
     every = round(1.0 / DT)

@@ -50,7 +50,8 @@ def check_accuracy(tol: float) -> float:
     """``tol`` if it is a usable target relative error, else a clear error."""
     if not isinstance(tol, int | float) or not math.isfinite(tol) or not 1e-4 <= tol <= 0.5:
         raise NatmetricInputError(
-            f"--accuracy must be a relative error in [1e-4, 0.5] (e.g. 0.03 for 3 %), got {tol!r}"
+            f"accuracy must be a relative error in [1e-4, 0.5] (e.g. 0.03 for 3 %), got {tol!r}",
+            ("accuracy",),
         )
     return float(tol)
 

@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import signal
 import sys
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
 from natmetric.studies.executors import jobs_arg
-from natmetric.studies.figures import plot_target, require_matplotlib
+from natmetric.studies.figures import plot_target, require_matplotlib, save
+
+LOG = logging.getLogger(__name__)
 
 
 def derive_slope_json() -> dict:
@@ -128,13 +131,24 @@ def cmd_slope(args: argparse.Namespace) -> int:
     case = case_from(args)
     if args.plot:
         plot_target(args.plot)
+    if args.save:
+        from natmetric.studies.dataset import check_output
+
+        check_output(args.save, (".nc",), "--save")
     early = tuple(t for t in (5, 10, 25, 50) if t < case.t_end)
     panel_times = (*early, case.t_star, 0.5 * (case.t_star + case.t_end), case.t_end)
-    result = run_slope(case, snapshot_times=panel_times)
+    every = args.history_every
+    if every is None and args.save:
+        every = case.t_end / 200
+    result = run_slope(case, snapshot_times=panel_times, history_every=every)
     if args.plot:
         from natmetric.scenes.slope.figures import slope_panels
 
-        slope_panels(result, args.plot)
+        save(slope_panels(result), args.plot)
+    if args.save:
+        from natmetric.studies.dataset import to_netcdf
+
+        LOG.info("wrote %s", to_netcdf(result.to_dataset(), args.save))
     summary = result.summary()
     if args.json:
         print(json.dumps(summary))
@@ -155,9 +169,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         check_scheduler,
         load_cases,
         run_sweep,
-        text_progress,
     )
     from natmetric.studies.executors import Interrupted
+    from natmetric.studies.progress import progress_bar
     from natmetric.studies.store import store_path
 
     if (args.source is None) == (args.preset is None):
@@ -169,6 +183,10 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     # the output and the cluster's address are checked before the cases are loaded
     sources = [Path(args.source)] if args.source else []
     out = check_output(Path(args.out), sources)
+    if args.parquet:
+        from natmetric.studies.dataset import check_output as check_file
+
+        check_file(args.parquet, (".parquet",), "--parquet")
     # validates every case before anything runs
     cases = load_cases(args.source or args.preset, accuracy=args.accuracy)
     try:
@@ -177,7 +195,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             out,
             jobs=args.jobs,
             resume=args.resume,
-            progress=None if args.quiet else text_progress,
+            progress=None if args.quiet else progress_bar(),
             scheduler=args.scheduler,
             settle=not args.full_runs,
             sources=sources,
@@ -193,6 +211,10 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         print(f"natmetric sweep: error: {exc}", file=sys.stderr)
         return 1
     print(f"{done.written} case(s) written to {out} ({done.already} already there)")
+    if args.parquet:
+        from natmetric.scenes.slope.sweep import load_results, to_parquet
+
+        LOG.info("wrote %s", to_parquet(load_results(out), args.parquet))
     if done.failed:
         print(
             f"natmetric sweep: {done.failed} case(s) failed; their rows have status "
@@ -249,7 +271,7 @@ def cmd_convergence(args: argparse.Namespace) -> int:
     if args.plot:
         from natmetric.scenes.slope.figures import fig_convergence
 
-        fig_convergence(points, args.plot)
+        save(fig_convergence(points), args.plot)
     if args.json:
         print(json.dumps({"points": [asdict(p) for p in points],
                           "orders": {" / ".join(k): v for k, v in order.items()}}))  # fmt: skip
@@ -276,7 +298,10 @@ def cmd_paper(args: argparse.Namespace) -> int:
         raise NatmetricInputError(f"--out {out} is a file; give a folder (made if missing)")
     if not out.parent.is_dir():
         raise NatmetricInputError(f"--out {out}: the folder {out.parent} does not exist")
-    report = reproduce(out, quick=args.quick, jobs=args.jobs)
+    from natmetric.studies.progress import progress_bar
+
+    report = reproduce(out, quick=args.quick, jobs=args.jobs,
+                       progress=None if args.quiet else progress_bar())  # fmt: skip
     for fig, numbers in report.items():
         print(f"\n{fig}:")
         for k, v in numbers.items():
@@ -291,6 +316,17 @@ def add_commands(sub) -> None:
     case_arguments(sl)
     sl.add_argument("--json", action="store_true", help="print one JSON object")
     sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
+    sl.add_argument(
+        "--save",
+        metavar="FILE.nc",
+        help="write the fields, histories and case as NetCDF (xarray.open_dataset reads it)",
+    )
+    sl.add_argument(
+        "--history-every",
+        type=float,
+        metavar="DT",
+        help="keep the fields every DT tau0 (default with --save: t_end/200)",
+    )
     sl.set_defaults(func=cmd_slope)
 
     sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
@@ -305,7 +341,11 @@ def add_commands(sub) -> None:
     sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
     sw.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
-    sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.add_argument(
+        "--parquet",
+        metavar="FILE",
+        help="also write the results as Parquet (needs the 'parquet' extra: pyarrow)",
+    )
     sw.add_argument(
         "--scheduler",
         metavar="ADDRESS",

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from natmetric.studies.figures import markers, pyplot, save
+from natmetric.studies.figures import axes_for, colormap, markers
 
 
-def slope_panels(result, path: str) -> None:
-    """alpha, sigma~ and U against zeta at the snapshot times (the paper's Fig. E)."""
-    plt = pyplot()
-    fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
+def slope_panels(result, ax=None):
+    """alpha, sigma~ and U against zeta at the snapshot times, and max alpha against t
+    (the paper's Fig. E); ``ax``: four Axes to draw in.  Returns the Figure."""
+    fig, axes = axes_for(ax, 1, 4, figsize=(15, 3.8))
     names = (r"$\alpha$", r"$\tilde\sigma$", r"$U$")
-    cmap = plt.get_cmap("viridis")
+    cmap = colormap("viridis")
     times = result.snapshot_times
     for k, t in enumerate(times):
         snap = result.snapshots[k]
@@ -39,17 +39,17 @@ def slope_panels(result, path: str) -> None:
         f"h = {c.h:g}, rho G_x H : sigma_Y : S = {c.forcing:g} : {c.yield_:g} : 1, "
         f"T* = {c.t_star:g}"
     )
-    save(plt, fig, path)
+    return fig
 
 
-def fig_a1(rows: list[dict], path: str, spatial: list[dict] = ()) -> None:
+def fig_a1(rows: list[dict], spatial: list[dict] = (), ax=None):
     """Steady alpha during forcing against rho G_x H / S, with (z4) (the paper's Fig. A1).
 
     ``rows``: steady flows, alpha at the wall (the maximum of the flowing
     solution); ``spatial``: the paper's spatial maximum where it passes the
-    steadiness test, drawn small and grey (near yield it holds a frozen band)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    steadiness test, drawn small and grey (near yield it holds a frozen band).
+    Returns the Figure."""
+    fig, ax = axes_for(ax)
     q = np.linspace(0, 0.75, 200)
     ax.plot(q, -0.5 * np.log(1 - q**2), "k-", lw=1, label="(z4)")
     if spatial:
@@ -67,13 +67,13 @@ def fig_a1(rows: list[dict], path: str, spatial: list[dict] = ()) -> None:
     ax.set_ylabel(r"steady $\alpha$ at the wall")
     ax.set_title("circles T* = 100, triangles T* = 200; size/colour: sigma_Y/S", fontsize=8)
     ax.legend(fontsize=8)
-    save(plt, fig, path)
+    return fig
 
 
-def fig_a2(rows: list[dict], path: str) -> None:
-    """Residual max alpha (S/sigma_Y)^2 against rho G_x H / sigma_Y, with the fit (*r)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+def fig_a2(rows: list[dict], ax=None):
+    """Residual max alpha (S/sigma_Y)^2 against rho G_x H / sigma_Y, with the fit (*r)
+    (the paper's Fig. A2).  Returns the Figure."""
+    fig, ax = axes_for(ax)
     markers(
         ax,
         rows,
@@ -88,15 +88,15 @@ def fig_a2(rows: list[dict], path: str) -> None:
     ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
     ax.set_ylabel(r"residual $\max_\zeta \alpha \; (S/\sigma_Y)^2$")
     ax.legend(fontsize=8)
-    save(plt, fig, path)
+    return fig
 
 
-def fig_shake(rows: list[dict], path: str) -> None:
-    """Residual max alpha of the shaken layer against the amplitude, one line per omega."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+def fig_shake(rows: list[dict], ax=None):
+    """Residual max alpha of the shaken layer against the amplitude, one line per omega.
+    Returns the Figure."""
+    fig, ax = axes_for(ax)
     omegas = sorted({r["omega"] for r in rows})
-    cmap = plt.get_cmap("plasma")
+    cmap = colormap("plasma")
     for k, w in enumerate(omegas):
         sel = sorted((r for r in rows if r["omega"] == w), key=lambda r: r["forcing"])
         ax.plot(
@@ -115,14 +115,13 @@ def fig_shake(rows: list[dict], path: str) -> None:
         f"shaken layer, h = {rows[0]['h']:g}, sigma_Y/S = {y:g}" if rows else "", fontsize=9
     )
     ax.legend(fontsize=7)
-    save(plt, fig, path)
+    return fig
 
 
-def fig_convergence(points: list, path: str) -> None:
-    """Error against wall time, one line per (regime, observable) of a convergence
-    study (natmetric.scenes.slope.convergence.study), labelled with the cells at each point."""
-    plt = pyplot()
-    fig, (ax_n, ax_t) = plt.subplots(1, 2, figsize=(11, 4.2))
+def fig_convergence(points: list, ax=None):
+    """Error against cells and against wall time, one line per (regime, observable) of
+    a convergence study (natmetric.scenes.slope.convergence.study).  Returns the Figure."""
+    fig, (ax_n, ax_t) = axes_for(ax, 1, 2, figsize=(11, 4.2))
     keys = list(dict.fromkeys((p.regime, p.observable) for p in points))
     for key in keys:
         series = sorted((p for p in points if (p.regime, p.observable) == key),
@@ -142,4 +141,4 @@ def fig_convergence(points: list, path: str) -> None:
         ax.set_ylabel("relative error")
         ax.grid(True, which="both", alpha=0.3)
     ax_n.legend(fontsize=7)
-    save(plt, fig, path)
+    return fig

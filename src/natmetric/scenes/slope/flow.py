@@ -90,56 +90,66 @@ class SlopeCase:
             object.__setattr__(self, name, _number(name, getattr(self, name)))
         if self.accuracy is not None:
             if self.cells is not None:
-                raise NatmetricInputError("give --cells or --accuracy, not both")
+                raise NatmetricInputError("give cells or accuracy, not both", ("cells", "accuracy"))
             object.__setattr__(self, "accuracy", _number("accuracy", self.accuracy))
             check_accuracy(self.accuracy)
         if self.h <= 0:
-            raise NatmetricInputError(f"--h (H/l0) must be > 0, got {self.h}")
+            raise NatmetricInputError(f"h (H/l0) must be > 0, got {self.h}", ("h",))
         if not 0 <= self.yield_ < 1:
             raise NatmetricInputError(
-                f"--yield (sigma_Y/S) must be in [0, 1) (the model assumes sigma_Y < S), "
-                f"got {self.yield_}"
+                f"yield_ (sigma_Y/S) must be in [0, 1) (the model assumes sigma_Y < S), "
+                f"got {self.yield_}",
+                ("yield_",),
             )
         if self.cells is None:
             tol = DEFAULT_ACCURACY if self.accuracy is None else self.accuracy
             x = self.forcing / self.yield_ if self.yield_ else None
             object.__setattr__(self, "cells", cells_for(self.h, tol, x))
         if isinstance(self.cells, bool) or not isinstance(self.cells, int | np.integer):
-            raise NatmetricInputError(f"--cells must be an integer, got {self.cells!r}")
+            raise NatmetricInputError(f"cells must be an integer, got {self.cells!r}", ("cells",))
         object.__setattr__(self, "cells", int(self.cells))
         if not MIN_CELLS <= self.cells <= MAX_CELLS:
             raise NatmetricInputError(
-                f"--cells must be in [{MIN_CELLS}, {MAX_CELLS}] (the boundary closure needs "
-                f"three nodes per side), got {self.cells}"
+                f"cells must be in [{MIN_CELLS}, {MAX_CELLS}] (the boundary closure needs "
+                f"three nodes per side), got {self.cells}",
+                ("cells",),
             )
         if self.forcing < 0:
-            raise NatmetricInputError(f"--forcing (rho G_x H/S) must be >= 0, got {self.forcing}")
+            raise NatmetricInputError(
+                f"forcing (rho G_x H/S) must be >= 0, got {self.forcing}", ("forcing",)
+            )
         if self.t_star <= 0:
             raise NatmetricInputError(
-                f"--t-star must be > 0 (the forcing is on for 0 <= t < T*), got {self.t_star}"
+                f"t_star must be > 0 (the forcing is on for 0 <= t < T*), got {self.t_star}",
+                ("t_star",),
             )
         if self.t_star > self.t_end:
             raise NatmetricInputError(
-                f"--t-end must be >= --t-star, got t-star={self.t_star}, t-end={self.t_end}"
+                f"t_end must be >= t_star, got {self.t_end} < {self.t_star}", ("t_end", "t_star")
             )
         if self.omega < 0:
-            raise NatmetricInputError(f"--omega must be >= 0 (0: steady slope), got {self.omega}")
+            raise NatmetricInputError(
+                f"omega must be >= 0 (0: steady slope), got {self.omega}", ("omega",)
+            )
         if not 0 < self.cfl <= CFL_LIMIT:
             raise NatmetricInputError(
-                f"--cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}"
+                f"cfl must be in (0, {CFL_LIMIT}] (Richtmyer's stability limit), got {self.cfl}",
+                ("cfl",),
             )
         dt = self.cfl * self.h / self.cells
         steps = self.t_end / dt
         if dt > self.t_star / 8:
             raise NatmetricInputError(
-                f"the time step cfl h/cells = {dt:.3g} does not resolve the forcing (at most "
-                f"T*/8 = {self.t_star / 8:.3g}): lower --h or raise --cells"
+                f"the time step dt = {dt:.3g} does not resolve the forcing (at most "
+                f"T*/8 = {self.t_star / 8:.3g}): lower h or raise cells",
+                ("h", "cells"),
             )
         if steps > MAX_STEPS or steps * (self.cells + 1) > MAX_NODE_STEPS:
             raise NatmetricInputError(
-                f"t_end cells/(cfl h) = {steps:.3g} steps of {self.cells + 1} nodes is more than "
-                f"this solver takes ({MAX_STEPS:.0e} steps, {MAX_NODE_STEPS:.0e} node updates: "
-                "hours): lower --t-end or --cells, or raise --cfl or --h"
+                f"{steps:.3g} steps of {self.cells + 1} nodes is more than this solver takes "
+                f"({MAX_STEPS:.0e} steps, {MAX_NODE_STEPS:.0e} node updates: hours): "
+                "lower t_end or cells, or raise cfl or h",
+                ("t_end", "cells", "cfl", "h"),
             )
 
     @classmethod
@@ -172,8 +182,28 @@ class SlopeCase:
         )
 
 
-def _flag(name: str) -> str:
-    return "--" + name.rstrip("_").replace("_", "-")
+#: The most snapshots a run keeps (``history_every``), and the most values in them.
+MAX_SNAPSHOTS = 20_000
+MAX_SNAPSHOT_VALUES = 50_000_000
+
+
+def snapshot_grid(case: SlopeCase, times, every: float | None) -> list[float]:
+    """The snapshot times of a run: ``times`` and every ``every`` tau0 from 0 to t_end
+    (t_end alone when neither is given), sorted, each checked."""
+    wanted = set(check_times(times, case.t_end))
+    if every is not None:
+        every = _number("history_every", every)
+        count = math.floor(case.t_end / every + 1e-9) + 1 if every > 0 else math.inf
+        if not (every > 0 and count <= MAX_SNAPSHOTS
+                and count * 3 * (case.cells + 1) <= MAX_SNAPSHOT_VALUES):  # fmt: skip
+            raise NatmetricInputError(
+                f"history_every must be > 0 and give at most {MAX_SNAPSHOTS} snapshots of "
+                f"{case.cells + 1} nodes over t_end = {case.t_end:g}, got {every:g}",
+                ("history_every",),
+            )
+        wanted.update(min(case.t_end, i * every) for i in range(count))
+        wanted.add(case.t_end)
+    return sorted(wanted) or [case.t_end]
 
 
 #: node updates per call of a compiled integrator (about 0.05 s): between calls Python
@@ -186,7 +216,7 @@ def check_times(times, t_end: float) -> tuple[float, ...]:
     out = []
     for t in times:
         if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
-            raise NatmetricInputError(f"snapshot_times must be numbers, got {t!r}")
+            raise NatmetricInputError(f"snapshot_times must be numbers, got {t!r}", ("snapshot_times",))
         if not 0 <= t <= t_end:
             raise NatmetricInputError(f"snapshot time {t} is outside the run [0, t_end = {t_end}]")
         out.append(float(t))
@@ -197,10 +227,10 @@ def _number(name: str, v) -> float:
     """``v`` as a finite float, or an error naming the parameter: numpy numbers are
     accepted, strings and bools are not (they are not numbers, whatever they hold)."""
     if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
-        raise NatmetricInputError(f"{_flag(name)} must be a number, got {v!r}")
+        raise NatmetricInputError(f"{name} must be a number, got {v!r}", (name,))
     v = float(v)
     if not math.isfinite(v):
-        raise NatmetricInputError(f"{_flag(name)} must be a finite number, got {v!r}")
+        raise NatmetricInputError(f"{name} must be a finite number, got {v!r}", (name,))
     return v
 
 
@@ -292,16 +322,60 @@ class SlopeResult:
     times: np.ndarray = field(repr=False)
     alpha_max: np.ndarray = field(repr=False)
     zeta: np.ndarray = field(repr=False)
+    #: the step times of the snapshots (the step nearest each time asked for), ascending
     snapshot_times: np.ndarray = field(repr=False)
-    snapshots: np.ndarray = field(repr=False)  # [k, field, node]
+    snapshots: np.ndarray = field(repr=False)  # [k, field, node], fields as FIELDS
     #: per unit streamwise length, units S l0^2: work by gravity, dissipated by the
     #: relaxation (both integrated to t_end), kinetic and elastic at t_end, and
     #: work - dissipation - kinetic - elastic (zero for an exact integration)
     energy: dict = field(default_factory=dict)
+    #: the times asked for, one per snapshot (snapshot_times holds the step times)
+    requested_times: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+    #: histories sampled with ``times``: alpha at the wall and the surface velocity U(H)
+    alpha_wall: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+    u_surface: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+
+    #: the fields of ``snapshots``, in order
+    FIELDS = ("alpha", "sigma", "U")
 
     def summary(self) -> dict:
         """The JSON fields of `natmetric slope --json`."""
         return summarize(self, SUMMARY_FIELDS)
+
+    def to_dataset(self):
+        """The run as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``alpha``, ``sigma`` (sigma~) and ``U`` on the dims ``time`` (the
+            snapshot step times) and ``zeta``; ``alpha_max``, ``alpha_wall`` and
+            ``U_surface`` on ``history_time`` (every 0.05 tau0); the case, the
+            summary's observables, the scene, the natmetric version and the
+            declaration's sha256 as attributes.
+        """
+        from natmetric.studies.dataset import column_dataset, provenance
+
+        shaken = self.case.omega > 0
+        col = column("sine" if shaken else "step")
+        params = {k.rstrip("_"): v for k, v in asdict(self.case).items()}
+        attrs = provenance("shaken_layer" if shaken else "slope", params, col.kernel)
+        summary = self.summary()
+        attrs.update({k: summary[k] for k in SUMMARY_FIELDS if k != "wall_seconds"})
+        attrs.update({f"energy_{k}": v for k, v in summary["energy"].items()})
+        return column_dataset(
+            self.FIELDS,
+            self.snapshots,
+            {
+                "time": self.snapshot_times,
+                "requested_time": self.requested_times,
+                "zeta": self.zeta,
+                "history_time": self.times,
+            },
+            {"alpha_max": self.alpha_max, "alpha_wall": self.alpha_wall,
+             "U_surface": self.u_surface},  # fmt: skip
+            attrs,
+        )
 
 
 def summarize(result, fields: tuple[str, ...]) -> dict:
@@ -380,6 +454,8 @@ class ColumnRun:
     #: to the switch-off) and the time alpha was found frozen after it (the run stopped)
     settled_at: float | None = None
     frozen_at: float | None = None
+    #: the step of each snapshot (snapshot_times holds the times asked for)
+    snapshot_steps: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     @property
     def ok(self) -> bool:
@@ -457,6 +533,7 @@ def integrate_column(
         wall,
         settled_at,
         frozen_at,
+        snap_steps,
     )
 
 
@@ -515,16 +592,40 @@ def run_slope(
     snapshot_times: tuple[float, ...] = (),
     settle: bool = False,
     energy: bool = True,
+    history_every: float | None = None,
 ) -> SlopeResult:
-    """Integrate one case and compute its observables.
+    """Integrate one case and compute its observables (section IV E).
 
-    ``settle``: stop early once settled (see :func:`integrate_column`); then the
-    forced observables are taken over the settle window before the jump (instead of
-    T*/2 .. 3T*/4) and the residual ones over the window before the stop."""
+    Parameters
+    ----------
+    case : SlopeCase
+        The case, in the units of section IV D.
+    snapshot_times : sequence of float
+        Times (tau0) at which to keep the fields; each is recorded at the nearest
+        step, whose time is reported in ``SlopeResult.snapshot_times``.
+    settle : bool
+        Stop early once the observables have settled (see :func:`integrate_column`;
+        the sweep's default).  The forced observables are then taken over the
+        settle window before the jump (instead of T*/2 .. 3T*/4) and the residual
+        ones over the window before the stop.  Default: run to ``t_end``.
+    energy : bool
+        Integrate the energy budget.
+    history_every : float, optional
+        Also keep the fields every ``history_every`` tau0 from t = 0 to t_end
+        (space-time data).  With neither this nor ``snapshot_times``, the state
+        at t_end is kept.
+
+    Returns
+    -------
+    SlopeResult
+        The observables; ``to_dataset()`` gives the fields and histories as an
+        xarray Dataset.
+    """
     shaken = case.omega > 0
     col = column("sine" if shaken else "step")
     k = col.kernel
-    run = integrate_column(case, col, snapshot_times, settle=settle, energy=energy)
+    user = snapshot_grid(case, snapshot_times, history_every)
+    run = integrate_column(case, col, user, settle=settle, energy=energy)
     n, dt, t_window = case.cells, run.dt, 0.75 * case.t_star
     snaps, p_on = run.snapshots, run.p_on
     wanted = list(run.snapshot_times)
@@ -554,6 +655,10 @@ def run_slope(
         if (nu > 0).any() and frozen.size:
             y_height = float(zeta[frozen[0]])
     energy = run.energy(k.BUDGET)
+    # the snapshots asked for, one per step (two times may fall on the same step)
+    keep = np.array([wanted.index(t) for t in user], dtype=np.int64)
+    steps, first = np.unique(run.snapshot_steps[keep], return_index=True)
+    keep = keep[first]
     zY, amax_steady = steady_prediction(case) if not shaken else (None, None)
     if not ok:
         regime = "runaway"
@@ -585,7 +690,10 @@ def run_slope(
         times=times,
         alpha_max=amax,
         zeta=zeta,
-        snapshot_times=np.array(wanted),
-        snapshots=snaps,
+        snapshot_times=steps * dt,
+        snapshots=snaps[keep],
         energy=energy,
+        requested_times=np.array(user)[first],
+        alpha_wall=awall,
+        u_surface=u_top,
     )

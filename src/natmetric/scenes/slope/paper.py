@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 
 from natmetric.scenes.slope.flow import SlopeCase, run_slope
-from natmetric.scenes.slope.sweep import preset, read_results, run_sweep, text_progress
+from natmetric.scenes.slope.sweep import preset, read_results, run_sweep
 
 FIG_E = SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
 FIG_E_TIMES = (5.0, 10.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0)
@@ -53,20 +53,22 @@ def _where(row: dict | None) -> tuple | None:
     return row and (row["h"], row["forcing"], row["yield"], row["t_star"])
 
 
-def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
-    """Run everything; return the comparison numbers (also printed by the CLI)."""
+def reproduce(out: Path, quick: bool = False, jobs: int | None = None, progress=None) -> dict:
+    """Run everything; return the comparison numbers (also printed by the CLI);
+    ``progress(k, n)`` is told of the sweep's cases as they finish."""
     from natmetric.scenes.slope.figures import fig_a1, fig_a2, slope_panels
+    from natmetric.studies.figures import save
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report: dict = {}
 
     e = run_slope(FIG_E, snapshot_times=FIG_E_TIMES)
-    slope_panels(e, str(out / "fig_e.png"))
+    save(slope_panels(e), out / "fig_e.png")
     with open(out / "fig_e.csv", "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["t", "zeta", "alpha", "sigma", "U"])
-        for k, t in enumerate(e.snapshot_times):
+        for k, t in enumerate(e.requested_times):  # the panels' times
             for j, z in enumerate(e.zeta):
                 w.writerow([t, z, *e.snapshots[k][:, j]])
     z4 = -0.5 * math.log(1 - FIG_E.forcing**2)
@@ -83,7 +85,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
 
     sweep_csv = out / "sweep.csv"
     cases = preset("paper-quick" if quick else "paper")
-    run_sweep(cases, sweep_csv, jobs=jobs, resume=True, progress=text_progress)
+    run_sweep(cases, sweep_csv, jobs=jobs, resume=True, progress=progress)
     rows = [r for r in read_results(sweep_csv) if r["status"] == "ok"]
 
     # Fig. A1.  The paper plots the spatial maximum of alpha where it is steady over
@@ -118,7 +120,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
         "wall_deviation",
     ]
     _write(out / "fig_a1.csv", box, columns)
-    fig_a1(wall, str(out / "fig_a1.png"), spatial=a1)
+    save(fig_a1(wall, spatial=a1), out / "fig_a1.png")
     worst = max(a1, key=lambda r: abs(r["deviation"]), default=None)
     worst_wall = max(wall, key=lambda r: abs(r["wall_deviation"]), default=None)
     report["fig_a1"] = {
@@ -147,7 +149,7 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None) -> dict:
         r["scaled"] = r["alpha_max_residual"] / r["yield"] ** 2
         r["fit"] = 0.75 * r["x"] - 0.2
     _write(out / "fig_a2.csv", a2, ["h", "forcing", "yield", "t_star", "x", "scaled", "fit"])
-    fig_a2(a2, str(out / "fig_a2.png"))
+    save(fig_a2(a2), out / "fig_a2.png")
     core = [r for r in a2 if 1.1 - 1e-9 <= r["x"] <= 1.3 + 1e-9]
     near = [r for r in a2 if 1.0 < r["x"] < 1.1 - 1e-9]
     report["fig_a2"] = {

@@ -16,8 +16,9 @@ import csv
 import io
 import itertools
 import math
+import logging
 import os
-import sys
+import re
 import tomllib
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -34,6 +35,7 @@ from natmetric.studies.executors import (
     run_local,
     signals_raise,
 )
+from natmetric.studies.dataset import write_metadata
 from natmetric.studies.store import (
     ERROR,
     SweepStore,
@@ -48,6 +50,21 @@ RESULT_COLUMNS = tuple(k for k in SUMMARY_FIELDS if k != "cells")  # cells is an
 #: a CSV row: the inputs, whether the case ran to t_end, the results, and the error
 #: message of a case that raised (status "error")
 COLUMNS = (*INPUT_COLUMNS, "full_run", *RESULT_COLUMNS, "message")
+
+LOG = logging.getLogger(__name__)
+
+#: The units of each column (section IV D: stress S, length l0, time tau0), written
+#: beside every sweep CSV (``OUT.json``).
+COLUMN_UNITS = {
+    "h": "H/l0", "forcing": "rho G_x H/S", "yield": "sigma_Y/S", "t_star": "tau0",
+    "t_end": "tau0", "cells": "cells across the layer", "cfl": "Courant number",
+    "omega": "1/tau0 (0: the tilted slope)", "accuracy": "target relative error",
+    "full_run": "True: run to t_end; False: stopped once settled",
+    "alpha_max_forced": "1", "alpha_wall_forced": "1", "alpha_max_residual": "1",
+    "yield_height": "l0", "yield_height_steady": "l0", "alpha_max_steady": "1",
+    "dt": "tau0", "steps": "steps", "settled_at": "tau0", "frozen_at": "tau0",
+    "wall_seconds": "s",
+}  # fmt: skip
 
 
 def _value(column: str, v, where: str) -> float | int:
@@ -89,8 +106,10 @@ def _case(values: dict, where: str, accuracy: float | None = None) -> SlopeCase:
     }
     try:
         return SlopeCase(**kw)
-    except NatmetricInputError as exc:
-        raise NatmetricInputError(f"{where}: {exc}") from None
+    except NatmetricInputError as exc:  # said in the file's column names: yield_ -> yield
+        text = re.sub(r"\byield_(?!\w)", "yield", str(exc))
+        names = tuple("yield" if n == "yield_" else n for n in exc.parameters)
+        raise NatmetricInputError(f"{where}: {text}", names) from None
 
 
 def read_text(path: Path, what: str) -> str:
@@ -331,16 +350,16 @@ def check_output(out: Path, sources: Iterable[Path] = ()) -> Path:
     out = Path(out)
     parent = out.parent
     if not parent.exists():
-        raise NatmetricInputError(f"--out {out}: the folder {parent} does not exist")
+        raise NatmetricInputError(f"out {out}: the folder {parent} does not exist", ("out",))
     if not parent.is_dir():
-        raise NatmetricInputError(f"--out {out}: {parent} is not a folder")
+        raise NatmetricInputError(f"out {out}: {parent} is not a folder", ("out",))
     if out.is_dir():
-        raise NatmetricInputError(f"--out {out} is a folder; give a file name")
+        raise NatmetricInputError(f"out {out} is a folder; give a file name", ("out",))
     for src in sources:
         if out.resolve() == Path(src).resolve():
-            raise NatmetricInputError(f"--out {out} is also the input; give another file")
+            raise NatmetricInputError(f"out {out} is also the input; give another file", ("out",))
     if not os.access(parent, os.W_OK):
-        raise NatmetricInputError(f"--out {out}: the folder {parent} is not writable")
+        raise NatmetricInputError(f"out {out}: the folder {parent} is not writable", ("out",))
     return out
 
 
@@ -368,8 +387,9 @@ def _import_csv(out: Path, store: SweepStore) -> int:
         reader = csv.DictReader(fh)
         if tuple(reader.fieldnames or ()) != COLUMNS:
             raise NatmetricInputError(
-                f"--resume: {out} has other columns than this version writes; "
-                "delete it or choose another --out"
+                f"resume: {out} has other columns than this version writes; "
+                "delete it or choose another out file",
+                ("resume", "out"),
             )
         try:
             for row in reader:
@@ -387,14 +407,12 @@ def _import_csv(out: Path, store: SweepStore) -> int:
                     if case.cells != values["cells"]:
                         raise ValueError("its cells are not the ones its accuracy gives")
                 except (ValueError, KeyError, NatmetricInputError) as exc:
-                    sys.stderr.write(
-                        f"natmetric sweep: {where} skipped ({exc}); it will run again\n"
-                    )
+                    LOG.warning("natmetric sweep: %s skipped (%s); it will run again", where, exc)
                     continue
                 store.put(sweep_key(case, not values["full_run"]), values)
                 n += 1
         except csv.Error as exc:
-            sys.stderr.write(f"natmetric sweep: {out}: the rest skipped ({exc})\n")
+            LOG.warning("natmetric sweep: %s: the rest skipped (%s)", out, exc)
     return n
 
 
@@ -472,6 +490,8 @@ def run_sweep(
             if client is not None and not todo:
                 client.close()
             write_csv_atomic(out, COLUMNS, store.rows(k for k, _ in unique))
+            write_metadata(out, {"scene": "slope", "cases": len(unique), "settle": settle,
+                                 "store": str(store.path), "columns": COLUMN_UNITS})  # fmt: skip
     return SweepOutcome(counts["written"], len(unique) - len(todo), counts["failed"], store.path)
 
 
@@ -486,7 +506,7 @@ def check_scheduler(address: str) -> str:
         port = None
     if url.scheme not in ("tcp", "tls", "inproc", "ws", "wss") or not url.hostname or port is None:
         raise NatmetricInputError(
-            f"--scheduler {address!r}: expected an address such as tcp://HOST:8786"
+            f"scheduler {address!r}: expected an address such as tcp://HOST:8786", ("scheduler",)
         )
     return address
 
@@ -498,16 +518,118 @@ def read_results(path: Path) -> list[dict]:
         return [{k: typed(k, v) for k, v in row.items()} for row in csv.DictReader(fh)]
 
 
-def text_progress(k: int, n: int) -> None:
-    """A one-line progress bar on stderr (redrawn in place on a terminal; in a log
-    file, one line per tenth of the sweep)."""
-    width = 30
-    filled = width * k // max(1, n)
-    if not sys.stderr.isatty():
-        if k == n or (10 * k) // max(1, n) > (10 * (k - 1)) // max(1, n):
-            sys.stderr.write(f"[{'#' * filled}{'.' * (width - filled)}] {k}/{n}\n")
-        return
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {k}/{n}")
-    if k == n:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
+def load_results(path: str | Path):
+    """A sweep's results as a :class:`pandas.DataFrame`, one row per case.
+
+    Parameters
+    ----------
+    path : str or Path
+        A CSV written by :func:`sweep` or ``natmetric sweep``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The columns in the order written, typed: ``cells`` and ``steps`` as
+        nullable integers, the flags as nullable booleans, ``status``, ``regime``
+        and ``message`` as strings, every other column as float (NaN where the
+        CSV holds no value: a case that failed, or an observable that does not
+        apply).  ``attrs`` holds the metadata written beside the CSV.
+    """
+    import pandas as pd
+
+    from natmetric.studies.dataset import metadata_path
+
+    path = Path(path)
+    rows = read_results(path)
+    columns = list(rows[0]) if rows else list(COLUMNS)
+    frame = pd.DataFrame(rows, columns=columns)
+    for c in columns:
+        if c in INT_COLUMNS:
+            frame[c] = frame[c].astype("Int64")
+        elif c in BOOL_COLUMNS:
+            frame[c] = frame[c].astype("boolean")
+        elif c in TEXT_COLUMNS:
+            frame[c] = frame[c].astype("string")
+        else:
+            frame[c] = pd.to_numeric(frame[c], errors="raise").astype(float)
+    meta = metadata_path(path)
+    if meta.exists():
+        import json
+
+        frame.attrs.update(json.loads(meta.read_text(encoding="utf-8")))
+    return frame
+
+
+def to_parquet(frame, path: str | Path) -> Path:
+    """Write a results DataFrame to Parquet (needs pyarrow: the ``parquet`` extra),
+    atomically, with the metadata of ``frame.attrs`` in the file's schema."""
+    from natmetric.studies.dataset import check_output
+
+    path = check_output(path, (".parquet",), "parquet")
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        raise NatmetricInputError(
+            "Parquet needs pyarrow: pip install 'natmetric[parquet]'", ("parquet",)
+        ) from None
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        frame.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def sweep(
+    cases: list[SlopeCase],
+    out: str | Path | None = None,
+    *,
+    jobs: int | None = None,
+    resume: bool = False,
+    settle: bool = True,
+    scheduler: str | None = None,
+    progress: Callable[[int, int], None] | None = None,
+):
+    """Run many slope cases and return their results as a DataFrame.
+
+    Parameters
+    ----------
+    cases : list of SlopeCase
+        The cases (see :func:`preset`, :func:`load_cases`); a case given twice
+        runs once.
+    out : str or Path, optional
+        The CSV to write (its store, ``out`` + ``.sqlite``, keeps every
+        finished case, so that ``resume=True`` goes on where a sweep stopped).
+        Default: a temporary file, removed afterwards.
+    jobs : int, optional
+        Local worker processes (default: all cores).
+    resume : bool
+        Keep the finished cases of an earlier sweep into ``out``.
+    settle : bool
+        Stop each case once its observables have settled (the default here,
+        unlike :func:`~natmetric.scenes.slope.flow.run_slope`, which runs to
+        ``t_end``); the observables then differ from a full run by about 1e-4
+        (``full_run`` is False in the results).
+    scheduler : str, optional
+        The address of a Dask distributed scheduler to run on instead.
+    progress : callable, optional
+        ``progress(k, n)`` as cases finish.
+
+    Returns
+    -------
+    pandas.DataFrame
+        As :func:`load_results`.  A case that raised has status ``error`` and
+        a message; the others are unaffected.
+    """
+    import tempfile
+
+    if out is not None:
+        run_sweep(cases, Path(out), jobs=jobs, resume=resume, progress=progress,
+                  scheduler=scheduler, settle=settle)  # fmt: skip
+        return load_results(out)
+    with tempfile.TemporaryDirectory(prefix="natmetric-sweep-") as tmp:
+        target = Path(tmp) / "sweep.csv"
+        run_sweep(cases, target, jobs=jobs, progress=progress, scheduler=scheduler,
+                  settle=settle)  # fmt: skip
+        return load_results(target)

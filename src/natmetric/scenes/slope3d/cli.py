@@ -6,7 +6,7 @@ import argparse
 
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.slope.cli import case_arguments, case_from, fmt
-from natmetric.studies.figures import plot_target
+from natmetric.studies.figures import plot_target, save
 
 
 def cmd_slope3d(args: argparse.Namespace) -> int:
@@ -23,7 +23,7 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
         if args.plot:
             from natmetric.scenes.slope3d.figures import fig_3d
 
-            fig_3d(rows, args.plot)
+            save(fig_3d(rows), args.plot)
         if args.json:
             print(json.dumps(rows))
         else:

@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from natmetric.studies.figures import pyplot, save
+from natmetric.studies.figures import axes_for, colormap
 
 
-def fig_3d(rows: list[dict], path: str) -> None:
-    """The 3-D slope: residual normal-stress differences and alpha against the 2-D run."""
-    plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+def fig_3d(rows: list[dict], ax=None):
+    """The 3-D slope: residual normal-stress differences and alpha against the 2-D run
+    (two Axes in ``ax``); returns the Figure."""
+    fig, axes = axes_for(ax, 1, 2, figsize=(10, 4.2))
     yields = sorted({r["yield"] for r in rows})
-    cmap = plt.get_cmap("viridis")
+    cmap = colormap("viridis")
     for k, y in enumerate(yields):
         sel = [r for r in rows if r["yield"] == y]
         c = cmap(k / max(1, len(yields) - 1))
@@ -31,4 +31,4 @@ def fig_3d(rows: list[dict], path: str) -> None:
         ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
         ax.axvline(1.0, color="0.8", lw=0.6)
         ax.legend(fontsize=6)
-    save(plt, fig, path)
+    return fig
