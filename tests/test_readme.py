@@ -1,20 +1,42 @@
-"""The README's Python example of a user scene runs as written and prints what it says."""
+"""The README's Python quickstart and the scene guide's example run as written and print
+what they say."""
 
 import contextlib
 import io
+import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
-README = Path(__file__).parent.parent / "README.md"
+ROOT = Path(__file__).parent.parent
+README = ROOT / "README.md"
+
+
+def _block(text: str, heading: str) -> str:
+    section = text.split(heading, 1)[1]
+    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+
+
+def test_the_python_quickstart_runs_verbatim_in_a_fresh_process(tmp_path):
+    code = _block(README.read_text(), "## Quickstart: Python")
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=600)  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    # every "# ..." line after a print is what that print says
+    said = [ln[2:] for ln in code.splitlines() if re.match(r"# \S", ln) and "(" not in ln]
+    printed = done.stdout.splitlines()
+    assert said == [printed[0], printed[-1]]
+    assert (tmp_path / "run.nc").stat().st_size > 0
+    assert (tmp_path / "alpha_spacetime.png").stat().st_size > 0
 
 
 def test_the_write_your_own_scene_example_runs_as_written():
-    text = README.read_text()
-    section = text.split("## Write your own scene", 1)[1]
-    code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    code = _block((ROOT / "docs/guide/scenes.md").read_text(), "# Write your own scene")
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        exec(compile(code, "README.md", "exec"), {})
+        exec(compile(code, "scenes.md", "exec"), {})
     status, regime, n1 = out.getvalue().split()
     assert (status, regime) == ("ok", "steady")
     assert n1.startswith("0.8287")

@@ -164,10 +164,10 @@ def test_paper_refuses_an_output_that_is_a_file(tmp_path, capsys):
 
 def test_the_python_api_checks_types():
     """Reproduction 19; the library names parameters as Python does, the CLI as flags."""
-    with pytest.raises(NatmetricInputError, match="^forcing must be a number") as err:
+    with pytest.raises(NatmetricInputError, match=r"^forcing must be a number") as err:
         SlopeCase(h=1, forcing="0.6", yield_=0.3)
     assert err.value.parameters == ("forcing",)
-    with pytest.raises(NatmetricInputError, match="^h must be a number"):
+    with pytest.raises(NatmetricInputError, match=r"^h must be a number"):
         SlopeCase(h=True, forcing=0.6, yield_=0.3)
     with pytest.raises(NatmetricInputError, match=r"^yield_ \(sigma_Y/S\) must be in"):
         SlopeCase(h=1, forcing=0.6, yield_=1.2)

@@ -114,3 +114,42 @@ def test_derive_prints_a_user_scene_and_its_checks(capsys):
     assert out["fields"] == ["alpha", "sigma", "U"]
     assert out["boundary"] == [["bottom", "U", "0.0"], ["top", "sigma", "0"]]
     assert any("chain rule" in what for what, _ in out["checks"])
+
+
+def test_library_errors_are_said_in_the_commands_flags(capsys):
+    """The library names Python parameters (yield_, shear_rate); the CLI its flags."""
+    from natmetric.cli import main
+
+    assert main(["shear", "--rate", "-1"]) == 2
+    assert "error: --rate (1/tau0) must be > 0" in capsys.readouterr().err
+    assert main(["slope", "--h", "2", "--forcing", "0.6", "--yield", "1.5"]) == 2
+    err = capsys.readouterr().err
+    assert "--yield (sigma_Y/S) must be in [0, 1)" in err and "yield_" not in err
+    assert main(["slope", "--h", "2", "--forcing", "0.6", "--yield", "0.3", "--t-star", "300"]) == 2
+    assert "--t-end must be >= --t-star" in capsys.readouterr().err
+
+
+def test_quiet_and_verbose_on_every_command():
+    from natmetric.cli.main import build_parser
+
+    parser = build_parser()
+    for name, sub in parser._subparsers._group_actions[0].choices.items():
+        flags = {f for a in sub._actions for f in a.option_strings}
+        assert {"-q", "--quiet", "-v", "--verbose"} <= flags, name
+
+
+def test_quiet_keeps_the_results_and_drops_the_notes(tmp_path, capsys):
+    from natmetric.cli import main
+
+    args = ["slope", "--h", "2", "--forcing", "0.6", "--yield", "0.3", "--t-star", "20",
+            "--t-end", "40", "--json", "--save", str(tmp_path / "r.nc")]  # fmt: skip
+    assert main(args) == 0
+    loud = capsys.readouterr()
+    assert main([*args, "-q"]) == 0
+    quiet = capsys.readouterr()
+    import json
+
+    def results(text: str) -> dict:
+        return {k: v for k, v in json.loads(text).items() if k != "wall_seconds"}
+
+    assert "wrote" in loud.err and quiet.err == "" and results(quiet.out) == results(loud.out)

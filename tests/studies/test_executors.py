@@ -4,6 +4,7 @@ import functools
 import operator
 import os
 import signal
+import time
 
 import pytest
 
@@ -34,6 +35,31 @@ def _kill_or_return(x):
     if x is None:
         os.kill(os.getpid(), signal.SIGKILL)
     return x
+
+
+def _pid_of_worker(x):
+    return {"case": x, "pid": os.getpid()}
+
+
+def test_a_worker_that_dies_between_two_cases_is_replaced_and_no_case_is_lost():
+    """The worker is killed after it reported and before it gets its next case: sending
+    to it fails (a broken pipe), and the case goes to a new worker, counted once."""
+    got: dict = {}
+
+    def report(key, row, err):
+        if not got:  # the first report: kill its worker, and wait until it is reaped
+            os.kill(row["pid"], signal.SIGKILL)
+            for _ in range(500):
+                try:
+                    os.kill(row["pid"], 0)
+                except ProcessLookupError:
+                    break
+                time.sleep(0.01)
+        got.setdefault(key, []).append((row and row["case"], err))
+
+    todo = [(str(k), k) for k in range(6)]
+    run_local(todo, _pid_of_worker, report, jobs=1, retries=0)
+    assert got == {str(k): [(k, None)] for k in range(6)}
 
 
 def test_guarded_turns_an_exception_into_one_line():

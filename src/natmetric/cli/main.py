@@ -204,9 +204,8 @@ def cmd_derive(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from natmetric.studies.executors import jobs_arg
-
     from natmetric import __version__
+    from natmetric.studies.executors import jobs_arg
 
     parser = argparse.ArgumentParser(
         prog="natmetric", description="Lagrangian continuum mechanics on a relaxing natural metric."
@@ -259,8 +258,13 @@ def build_parser() -> argparse.ArgumentParser:
             resolve(entry.commands)(sub)
     for command in sub.choices.values():  # -q / -v on every command
         quiet = command.add_mutually_exclusive_group()
-        quiet.add_argument("-q", "--quiet", action="count", default=0,
-                           help="print only the results and warnings (no progress)")
+        quiet.add_argument(
+            "-q",
+            "--quiet",
+            action="count",
+            default=0,
+            help="print only the results and warnings (no progress)",
+        )
         quiet.add_argument("-v", "--verbose", action="count", default=0,
                            help="say more about what is done")  # fmt: skip
     return parser

@@ -225,8 +225,27 @@ def _state_variables(scene: Scene, B: sp.Matrix, checks: list):
 
 
 def derive(scene: Scene) -> DerivedScene:
-    """Derive the law of ``scene`` (see the module docstring); raises
-    :class:`SceneDerivationError` naming the step that does not hold."""
+    """Derive the law of a declared scene, checking every step.
+
+    Parameters
+    ----------
+    scene : Scene
+        The declaration (see :class:`natmetric.scenes.base.Scene`).
+
+    Returns
+    -------
+    DerivedScene
+        ``fields`` and their ``rates`` (sympy, in the fields, their d/dzeta for a
+        column, and the parameters), ``eps`` (e5), ``nu`` (*3), ``K_form`` (r3),
+        the ``boundary`` conditions solved for a field, the ``observables`` and
+        ``checks``: (what was checked, how it was decided).
+
+    Raises
+    ------
+    SceneDerivationError
+        Naming the step that does not hold (an unbounded quantity that does
+        not drop out, a family that does not keep det(g_nat g^-1) = 1, ...).
+    """
     t = T
     checks: list[tuple[str, str]] = []
     n = scene.n_d

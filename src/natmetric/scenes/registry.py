@@ -76,8 +76,19 @@ def _as_scene(obj, where: str):
 
 
 def get_scene(spec):
-    """The :class:`~natmetric.scenes.base.Scene` that ``spec`` (a string, or a Scene)
-    names (see the module docstring)."""
+    """A scene by name, by ``module:NAME`` or by ``path/to/file.py:NAME``.
+
+    Parameters
+    ----------
+    spec : str or Scene
+        A registered name (``"slope"``, ``"shear"``, ...; see the entry-point
+        group ``natmetric.scenes``), ``"module:NAME"``, ``"file.py:NAME"`` (NAME a
+        Scene or a function returning one), or a Scene (returned as it is).
+
+    Returns
+    -------
+    Scene
+    """
     if not isinstance(spec, str):
         return _as_scene(spec, "get_scene")
     if ":" not in spec:

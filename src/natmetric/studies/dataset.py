@@ -134,7 +134,9 @@ def check_output(path: str | Path, suffixes: tuple[str, ...], what: str) -> Path
     and it ends in one of ``suffixes``."""
     path = Path(path)
     if path.suffix.lower() not in suffixes:
-        raise NatmetricInputError(f"{what} {path}: the file name must end in {' or '.join(suffixes)}")
+        raise NatmetricInputError(
+            f"{what} {path}: the file name must end in {' or '.join(suffixes)}"
+        )
     if path.is_dir():
         raise NatmetricInputError(f"{what} {path} is a folder; give a file name")
     if not path.parent.is_dir():

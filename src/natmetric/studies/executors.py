@@ -14,6 +14,7 @@ thread checks for the sweep's process every half second.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import sys
@@ -161,9 +162,23 @@ def run_local(
         return {"proc": proc, "conn": conn, "job": None}
 
     def give(w: dict) -> None:
-        if queue:
-            w["job"] = queue.pop()
-            w["conn"].send(w["job"])
+        """The next case to ``w``; a worker found dead between two cases (the case never
+        reached it, so no attempt is counted) is replaced first."""
+        for _ in range(3):
+            if not queue:
+                return
+            job = queue.pop()
+            try:
+                w["conn"].send(job)
+            except OSError:  # BrokenPipeError: the worker is gone
+                queue.append(job)
+                w["conn"].close()
+                w["proc"].join(1)
+                w.update(start())
+                continue
+            w["job"] = job
+            return
+        raise RuntimeError("sweep workers die as soon as they start; see their error above")
 
     try:
         for _ in range(min(jobs, len(todo))):
@@ -195,7 +210,8 @@ def run_local(
                 report(got_key, row, error)
                 give(w)
         for w in workers:
-            w["conn"].send(None)
+            with contextlib.suppress(OSError):  # a worker that is gone needs no goodbye
+                w["conn"].send(None)
         for w in workers:
             w["proc"].join(5)
     finally:

@@ -50,7 +50,9 @@ def axes_for(ax, nrows: int = 1, ncols: int = 1, figsize=(5.5, 4.2)):
     else:
         axes = np.atleast_1d(np.asarray(ax, dtype=object)).ravel()
         if axes.size != nrows * ncols:
-            raise NatmetricInputError(f"ax: give {nrows * ncols} Axes for this figure, got {axes.size}")
+            raise NatmetricInputError(
+                f"ax: give {nrows * ncols} Axes for this figure, got {axes.size}", ("ax",)
+            )
         fig = axes[0].figure
     return fig, (axes[0] if nrows * ncols == 1 else axes)
 

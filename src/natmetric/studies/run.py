@@ -78,6 +78,33 @@ class SceneRun:
     #: [sample, field] (homogeneous) or [sample, field, node] (column)
     samples: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
     fields: tuple[str, ...] = ()
+    #: the column's nodes (column scenes)
+    zeta: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+    #: sha256 of the declaration the kernel was generated from
+    declaration_sha256: str = ""
+
+    def to_dataset(self):
+        """The run as an :class:`xarray.Dataset`.
+
+        Returns
+        -------
+        xarray.Dataset
+            One variable per field, sampled every SAMPLE_INTERVAL tau0: on the
+            dims ``time`` and ``zeta`` for a column scene, on ``time`` for a
+            homogeneous one; the parameters, the summary, the scene, the natmetric
+            version and the declaration's sha256 as attributes.
+        """
+        from natmetric.studies.dataset import column_dataset, provenance, series_dataset
+
+        attrs = provenance(self.scene, self.params)
+        attrs["declaration_sha256"] = self.declaration_sha256
+        summary = self.summary()
+        attrs.update({k: v for k, v in summary.items()
+                      if k not in ("scene", "params", "wall_seconds")})  # fmt: skip
+        if self.cells is None:
+            return series_dataset(self.fields, self.times, self.samples, attrs)
+        return column_dataset(self.fields, self.samples, {"time": self.times, "zeta": self.zeta},
+                              attrs=attrs)  # fmt: skip
 
     def summary(self) -> dict:
         out = {
@@ -126,8 +153,31 @@ def run(
     cfl: float = DEFAULT_CFL,
     spec_text: str = "",
 ) -> SceneRun:
-    """Integrate ``scene`` with ``params`` (defaults from the declaration) to ``t_end``
-    (default: the scene's parameter ``t_end``); ``cells`` and ``cfl`` for columns."""
+    """Integrate a declared scene from its initial state.
+
+    Parameters
+    ----------
+    scene : Scene
+        The declaration; its kernel is generated (or loaded from the per-user
+        cache) on first use.
+    params : dict, optional
+        Parameter values by name (defaults from the declaration), each checked
+        against its declared range.
+    t_end : float, optional
+        End time in tau0 (default: the scene's parameter ``t_end``).
+    cells : int, optional
+        Cells across a column (column scenes; default 45).
+    cfl : float
+        Courant number of a column, in (0, 1].
+    spec_text : str
+        How the scene was named, recorded with the generated code.
+
+    Returns
+    -------
+    SceneRun
+        ``status``, ``regime`` (steady, unsteady, blow-up), ``observables`` and
+        the samples; ``to_dataset()`` gives them as an xarray Dataset.
+    """
     from natmetric.codegen.build import build
 
     vals = scene.values(params)
@@ -181,7 +231,8 @@ def _run_ode(scene: Scene, k, vals: dict, p: tuple, t_end: float) -> SceneRun:
         out = k.observables_numpy(*q, *p[0])
         obs = {n: float(np.asarray(v)) for n, v in out.items()}
     return SceneRun(scene.name, vals, STATUS[status], regime, t_end, dt, int(done), at, obs, wall,
-                    None, times, ok.T, tuple(k.FIELDS))  # fmt: skip
+                    None, times, ok.T, tuple(k.FIELDS),
+                    declaration_sha256=k.DECLARATION_SHA256)  # fmt: skip
 
 
 def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple) -> SceneRun:
@@ -235,7 +286,8 @@ def _run_column(scene: Scene, k, vals: dict, p: tuple, t_end: float, grid: tuple
     regime, at = _regime(status, done * dt, times, mags, samples.reshape(samples.shape[0], -1))
     obs = _column_observables(k, q if status == OK else None, samples, times, p[0], t_off)
     return SceneRun(scene.name, vals, STATUS[status], regime, t_end, dt, int(done), at, obs, wall,
-                    cells, times, samples, tuple(k.FIELDS))  # fmt: skip
+                    cells, times, samples, tuple(k.FIELDS), np.linspace(0.0, h, cells + 1),
+                    k.DECLARATION_SHA256)  # fmt: skip
 
 
 def _column_observables(k, final, samples, times, p_on, t_off) -> dict[str, float | None]:

@@ -21,9 +21,10 @@ def test_bench_quick_reports_every_peer(capsys):
         "parallel_efficiency",
     ):
         assert math.isfinite(out[key]) and out[key] > 0, key
-    assert "pyclaw_cell_updates_per_s" in out
+    assert "pyclaw_cell_updates_per_s" in out and out["pyclaw"]
+    assert out["numpy_batch_cell_updates_per_s"] > 0
+    assert not [k for k in out if "goal" in k]
     assert out["mol_matched"]["error"] <= out["matched_kernel"]["error"]
-    assert set(out["goals_met"]) == set(out["ratios"])
     # the ratios are the kernel's speed over each peer's, from the reported figures
     kernel = out["kernel_cell_updates_per_s"]
     for peer in ("hand", "numpy"):

@@ -67,7 +67,9 @@ def run_shear(shear_rate: float, yield_: float, t_end: float | None = None) -> S
             f"shear_rate (1/tau0) must be > 0, got {shear_rate}", ("shear_rate",)
         )
     if not 0 <= yield_ < 1:
-        raise NatmetricInputError(f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",))
+        raise NatmetricInputError(
+            f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",)
+        )
     if t_end <= 0:
         raise NatmetricInputError(f"t_end must be > 0, got {t_end}", ("t_end",))
     check_steps(t_end, DT, f"shear_rate {shear_rate} (t_end = {t_end:.3g} tau0)")
@@ -148,9 +150,13 @@ def run_stress(stress: float, yield_: float, t_end: float = 2000.0) -> StressRes
         if not math.isfinite(v):
             raise NatmetricInputError(f"{name} must be a finite number, got {v}", (name,))
     if not 0 <= stress < 1:
-        raise NatmetricInputError(f"stress (sigma_xz/S) must be in [0, 1), got {stress}", ("stress",))
+        raise NatmetricInputError(
+            f"stress (sigma_xz/S) must be in [0, 1), got {stress}", ("stress",)
+        )
     if not 0 <= yield_ < 1:
-        raise NatmetricInputError(f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",))
+        raise NatmetricInputError(
+            f"yield_ (sigma_Y/S) must be in [0, 1), got {yield_}", ("yield_",)
+        )
     k, integrate, rate_of = _stress_kernel()
     n_steps = math.ceil(t_end / DT)
     every = round(1.0 / DT)

@@ -34,7 +34,7 @@ from natmetric.errors import NatmetricInputError
 #: e^{-alpha/2} > 1; past it the run stops with cfl-exceeded, never goes unstable).
 DEFAULT_CFL = 0.95
 #: The default target relative error of the observables (steady alpha at the wall,
-#: residual alpha): 3 %, the paper-sweep goal for the residual; the steady alpha is
+#: residual alpha): 3 %, at which the paper sweep runs; the steady alpha is
 #: then within 0.1 % of (z4).
 DEFAULT_ACCURACY = 0.03
 #: the envelopes, from `natmetric convergence --sample` (0.185, 8.96, 1.26), rounded up

@@ -8,12 +8,16 @@ rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
   without the energy budget), one core;
 * ``hand``: the same scheme written by hand in one numba loop (the speed to match);
 * ``numpy``: the scheme vectorized with numpy on the generated rates_numpy;
+* ``numpy_batch``: the same vectorized over a batch of BATCH cases as well (what a
+  numpy user writes for a sweep); its figure counts the cell updates of all cases;
 * ``mol``: the method of lines with scipy's DOP853 at matched accuracy: the
   cheapest (cells, rtol) whose error against a converged run is no larger than
   the kernel's; its figure is the kernel's cell updates over the MOL wall time
   (cell updates per second at equal accuracy);
-* ``pyclaw``: reported as null, with the reason: clawpack has no wheels and needs
-  gfortran, so its peer could not be built or checked here and does not exist yet;
+* ``pyclaw``: PyClaw's wave-propagation method (clawpack, the ``bench`` extra; it
+  needs gfortran), on the kernel's grid, and at matched accuracy: the fewest cells
+  whose error is no larger than the kernel's (``pyclaw_matched``); null with the
+  reason when clawpack is not installed;
 * ``parallel_efficiency``: a sweep on 2 worker processes against 1 (warm pools).
 
 A cell update is one node advanced by one time step.  Each timing is the best of
@@ -29,17 +33,18 @@ import time
 import numpy as np
 
 from natmetric.scenes.slope.flow import SlopeCase, column, integrate_column
-from natmetric.scenes.slope.peers import hand_integrate, mol_integrate, numpy_integrate
+from natmetric.scenes.slope.peers import (
+    hand_integrate,
+    mol_integrate,
+    numpy_batch_integrate,
+    numpy_integrate,
+    pyclaw_integrate,
+)
 
 #: The benchmark case: yield flow (sigma_Y < rho G_x H < S), forcing on throughout.
 CASE = dict(h=2.0, forcing=0.6, yield_=0.3)
-GOALS = {
-    "kernel_vs_hand": 0.8,  # the generated kernel within 20 % of the hand-written one
-    "kernel_vs_numpy": 3.0,
-    "kernel_vs_pyclaw": 10.0,
-    "kernel_vs_mol": 30.0,
-    "parallel_efficiency": 0.85,
-}
+#: cases in the numpy peer's batch: sigma_Y/S = 0.3, rho G_x H/S spread over yield flow
+BATCH = 64
 
 
 def _best(fn, repeats: int) -> float:
@@ -76,12 +81,19 @@ def kernel_speed(cells: int = 200, t_end: float = 50.0, repeats: int = 3) -> dic
     def numpy_run():
         numpy_integrate(np.zeros((3, nodes)), dz, dt, np_steps, (force, y, 2 * t_end))
 
+    forces = np.linspace(0.35, 0.95, BATCH) / case.h
+
+    def numpy_batch():
+        numpy_batch_integrate(np.zeros((3, BATCH, nodes)), dz, dt, np_steps,
+                              (forces, np.full(BATCH, y), 2 * t_end))  # fmt: skip
+
     hand_integrate(np.zeros((3, nodes)), dz, dt, 2, (force, y, 2 * t_end))  # compile
     updates = nodes * n_steps
     return {
         "kernel_cell_updates_per_s": updates / _best(kernel, repeats),
         "hand_cell_updates_per_s": updates / _best(hand, repeats),
         "numpy_cell_updates_per_s": nodes * np_steps / _best(numpy_run, repeats),
+        "numpy_batch_cell_updates_per_s": BATCH * nodes * np_steps / _best(numpy_batch, repeats),
         "grid": {"cells": cells, "t_end": t_end, "steps": n_steps, "dt": dt},
     }
 
@@ -161,20 +173,53 @@ def parallel_efficiency(n_cases: int = 60, repeats: int = 3) -> dict:
     }
 
 
-def pyclaw_speed() -> dict:
-    """PyClaw's figure: always null for now, with why (see the module docstring)."""
+def pyclaw_speed(
+    cells: int = 200,
+    t_end: float = 50.0,
+    matched: tuple[int, int, float] = (100, 1600, 20.0),
+    tried: tuple[int, ...] = (50, 100, 200, 400, 800),
+) -> dict:
+    """PyClaw's cell updates per second on the kernel's grid (``cells``, ``t_end``), and
+    the fewest cells of the ``tried`` whose error (all fields at t_end, at the cell
+    centres) is no larger than the kernel's at ``matched`` = (its cells, the reference's
+    cells, t_end); null with the reason when clawpack is not installed."""
     try:
         import clawpack.pyclaw  # noqa: F401
     except ImportError:
-        return {"pyclaw_cell_updates_per_s": None, "pyclaw": "clawpack not installed"}
+        return {"pyclaw_cell_updates_per_s": None, "pyclaw_matched": None,
+                "pyclaw": "clawpack not installed: apt-get install gfortran, then "
+                          "pip install 'natmetric[bench]'"}  # fmt: skip
+    case, _, _ = _grid(cells, t_end)
+    physics = (case.forcing / case.h, case.yield_, 2 * t_end)
+    t0 = time.perf_counter()
+    _, steps = pyclaw_integrate(cells, case.h, t_end, physics)
+    speed = cells * steps / (time.perf_counter() - t0)
+    k_cells, ref_cells, t_m = matched
+    col = column()
+    ref = integrate_column(_grid(ref_cells, t_m)[0], col, energy=False).snapshots[-1]
+    kcase, _, _ = _grid(k_cells, t_m)
+    k_err = _error(integrate_column(kcase, col, energy=False).snapshots[-1],
+                   ref[:, :: ref_cells // k_cells])  # fmt: skip
+    nodes = np.linspace(0.0, kcase.h, ref_cells + 1)
+    runs = []
+    for n in tried:
+        t0 = time.perf_counter()
+        q, n_steps = pyclaw_integrate(n, kcase.h, t_m, (physics[0], physics[1], 2 * t_m))
+        wall = time.perf_counter() - t0
+        centres = (np.arange(n) + 0.5) * kcase.h / n
+        exact = np.vstack([np.interp(centres, nodes, ref[f]) for f in range(3)])
+        runs.append({"cells": n, "steps": n_steps, "error": _error(q, exact), "seconds": wall})
+    ok = [r for r in runs if r["error"] <= k_err]
     return {
-        "pyclaw_cell_updates_per_s": None,
-        "pyclaw": "clawpack is installed, but natmetric has no PyClaw peer yet",
+        "pyclaw_cell_updates_per_s": speed,
+        "pyclaw_matched": min(ok, key=lambda r: r["seconds"]) if ok else None,
+        "pyclaw_tried": runs,
+        "pyclaw": f"classic wave propagation, MC limiter, Strang-split sources; {cells} cells",
     }
 
 
 def run(quick: bool = False) -> dict:
-    """Every peer, in one process; the ratios against the generated kernel and the goals."""
+    """Every peer, in one process, and the generated kernel's speed over each."""
     out: dict = {"cpu_count": os.cpu_count()}
     if quick:
         out.update(kernel_speed(cells=50, t_end=5.0, repeats=1))
@@ -185,11 +230,15 @@ def run(quick: bool = False) -> dict:
         out.update(kernel_speed())
         out.update(matched_mol())
         out.update(parallel_efficiency())
-    out.update(pyclaw_speed())
+    if quick:
+        out.update(pyclaw_speed(cells=50, t_end=5.0, matched=(25, 200, 2.0), tried=(25, 50)))
+    else:
+        out.update(pyclaw_speed())
     k = out["kernel_cell_updates_per_s"]
     ratios = {
         "kernel_vs_hand": k / out["hand_cell_updates_per_s"],
         "kernel_vs_numpy": k / out["numpy_cell_updates_per_s"],
+        "kernel_vs_numpy_batch": k / out["numpy_batch_cell_updates_per_s"],
         "kernel_vs_mol": (
             out["matched_kernel_cell_updates_per_s"] / out["mol_cell_updates_per_s"]
             if out["mol_cell_updates_per_s"]
@@ -198,11 +247,13 @@ def run(quick: bool = False) -> dict:
         "kernel_vs_pyclaw": (
             k / out["pyclaw_cell_updates_per_s"] if out["pyclaw_cell_updates_per_s"] else None
         ),
+        # at equal accuracy: the kernel's wall time over PyClaw's at its matched grid
+        "kernel_vs_pyclaw_matched": (
+            out["pyclaw_matched"]["seconds"] / out["matched_kernel"]["seconds"]
+            if out["pyclaw_matched"]
+            else None
+        ),
         "parallel_efficiency": out["parallel_efficiency"],
     }
     out["ratios"] = ratios
-    out["goals_met"] = {
-        name: (None if ratios[name] is None else bool(ratios[name] >= goal))
-        for name, goal in GOALS.items()
-    }
     return out

@@ -234,9 +234,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result))
         return 0
-    for key in ("kernel", "hand", "numpy", "mol", "pyclaw"):
+    for key in ("kernel", "hand", "numpy", "numpy_batch", "mol", "pyclaw"):
         v = result[f"{key}_cell_updates_per_s"]
-        print(f"{key:>8}: {'n/a' if v is None else f'{v:.3g}'} cell updates/s")
+        print(f"{key:>12}: {'n/a' if v is None else f'{v:.3g}'} cell updates/s")
+    if result["pyclaw_cell_updates_per_s"] is None:
+        print(f"      pyclaw: {result['pyclaw']}")
     print(f"parallel efficiency (2 cores vs 1): {result['parallel_efficiency']:.3f}")
     for name, ratio in result["ratios"].items():
         print(f"{name:>20}: {'n/a' if ratio is None else f'{ratio:.3g}'}")

@@ -66,7 +66,38 @@ SUMMARY_FIELDS = (
 
 @dataclass(frozen=True)
 class SlopeCase:
-    """One slope-flow case in the units of section IV D."""
+    """One slope-flow case in the units of section IV D (stress S, time tau0, length l0).
+
+    Parameters
+    ----------
+    h : float
+        The layer thickness H/l0, > 0.
+    forcing : float
+        rho G_x H/S, >= 0: the gravity's stress at the wall (>= 1: runaway).  For a
+        shaken layer (``omega`` > 0), the amplitude rho A omega^2 H/S.
+    yield_ : float
+        sigma_Y/S, in [0, 1).
+    t_star : float
+        The forcing stops at T* (tau0), > 0.
+    t_end : float
+        The end of the run (tau0), >= t_star.
+    cells : int, optional
+        Cells across the layer, in [8, 1e5]; by default chosen from ``accuracy``.
+    cfl : float
+        The Courant number, in (0, 1].
+    omega : float
+        0: the tilted slope; > 0: the layer shaken at this angular frequency
+        (1/tau0), body force rho A omega^2 sin(omega t) for t < T*.
+    accuracy : float, optional
+        The target relative error of the observables that picks ``cells``
+        (default 0.03); give ``cells`` or ``accuracy``, not both.
+
+    Raises
+    ------
+    NatmetricInputError
+        A value out of its range, not a number, or beyond what the solver takes
+        (more than 1e8 steps or 1e11 node updates), named as above.
+    """
 
     h: float
     forcing: float
@@ -216,7 +247,9 @@ def check_times(times, t_end: float) -> tuple[float, ...]:
     out = []
     for t in times:
         if isinstance(t, bool) or not isinstance(t, int | float | np.integer | np.floating):
-            raise NatmetricInputError(f"snapshot_times must be numbers, got {t!r}", ("snapshot_times",))
+            raise NatmetricInputError(
+                f"snapshot_times must be numbers, got {t!r}", ("snapshot_times",)
+            )
         if not 0 <= t <= t_end:
             raise NatmetricInputError(f"snapshot time {t} is outside the run [0, t_end = {t_end}]")
         out.append(float(t))
@@ -372,8 +405,11 @@ class SlopeResult:
                 "zeta": self.zeta,
                 "history_time": self.times,
             },
-            {"alpha_max": self.alpha_max, "alpha_wall": self.alpha_wall,
-             "U_surface": self.u_surface},  # fmt: skip
+            {
+                "alpha_max": self.alpha_max,
+                "alpha_wall": self.alpha_wall,
+                "U_surface": self.u_surface,
+            },
             attrs,
         )
 

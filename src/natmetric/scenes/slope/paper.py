@@ -2,18 +2,21 @@
 
 Writes into the output folder: fig_e.png / fig_e.csv (profiles of alpha, sigma~,
 U at several times), sweep.csv (every case of the preset, resumable),
-fig_a1.png / fig_a1.csv and fig_a2.png / fig_a2.csv, and prints the
-comparison with section IV E.
+fig_a1.png / fig_a1.csv and fig_a2.png / fig_a2.csv, each CSV with its metadata
+beside it (NAME.csv.json: the natmetric version, the figure, the units of the
+columns), and prints the comparison with section IV E.
 """
 
 from __future__ import annotations
 
 import csv
 import math
+from dataclasses import asdict
 from pathlib import Path
 
 from natmetric.scenes.slope.flow import SlopeCase, run_slope
 from natmetric.scenes.slope.sweep import preset, read_results, run_sweep
+from natmetric.studies.dataset import write_metadata
 
 FIG_E = SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
 FIG_E_TIMES = (5.0, 10.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0)
@@ -71,6 +74,12 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None, progress=
         for k, t in enumerate(e.requested_times):  # the panels' times
             for j, z in enumerate(e.zeta):
                 w.writerow([t, z, *e.snapshots[k][:, j]])
+    write_metadata(out / "fig_e.csv", {
+        "figure": "Fig. E of arXiv:0804.0966: alpha, sigma~ and U against zeta at 8 times",
+        "case": {k.rstrip("_"): v for k, v in asdict(FIG_E).items()},
+        "columns": {"t": "tau0 (the panel's time; the step nearest it)", "zeta": "l0",
+                    "alpha": "1", "sigma": "S (sigma~ = sigma_xz/S)", "U": "l0/tau0"},
+    })  # fmt: skip
     z4 = -0.5 * math.log(1 - FIG_E.forcing**2)
     report["fig_e"] = {
         "zeta_Y analytic (paper 2.58)": e.yield_height_steady,
@@ -120,6 +129,12 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None, progress=
         "wall_deviation",
     ]
     _write(out / "fig_a1.csv", box, columns)
+    write_metadata(out / "fig_a1.csv", {
+        "figure": "Fig. A1 of arXiv:0804.0966: steady alpha against rho G_x H/S, with (z4)",
+        "from": "sweep.csv (the cases with sigma_Y < rho G_x H < 0.72 S)",
+        "columns": {c: "1" for c in columns[4:]} | {"h": "H/l0", "forcing": "rho G_x H/S",
+                                                   "yield": "sigma_Y/S", "t_star": "tau0"},
+    })  # fmt: skip
     save(fig_a1(wall, spatial=a1), out / "fig_a1.png")
     worst = max(a1, key=lambda r: abs(r["deviation"]), default=None)
     worst_wall = max(wall, key=lambda r: abs(r["wall_deviation"]), default=None)
@@ -149,6 +164,13 @@ def reproduce(out: Path, quick: bool = False, jobs: int | None = None, progress=
         r["scaled"] = r["alpha_max_residual"] / r["yield"] ** 2
         r["fit"] = 0.75 * r["x"] - 0.2
     _write(out / "fig_a2.csv", a2, ["h", "forcing", "yield", "t_star", "x", "scaled", "fit"])
+    write_metadata(out / "fig_a2.csv", {
+        "figure": "Fig. A2 of arXiv:0804.0966: residual alpha (S/sigma_Y)^2 against x, with (*r)",
+        "from": "sweep.csv (the cases above sigma_Y/2 whose residual alpha is steady)",
+        "columns": {"h": "H/l0", "forcing": "rho G_x H/S", "yield": "sigma_Y/S", "t_star": "tau0",
+                    "x": "rho G_x H/sigma_Y", "scaled": "residual max alpha (S/sigma_Y)^2",
+                    "fit": "(*r): 0.75 x - 0.2"},
+    })  # fmt: skip
     save(fig_a2(a2), out / "fig_a2.png")
     core = [r for r in a2 if 1.1 - 1e-9 <= r["x"] <= 1.3 + 1e-9]
     near = [r for r in a2 if 1.0 < r["x"] < 1.1 - 1e-9]

@@ -15,8 +15,8 @@ from __future__ import annotations
 import csv
 import io
 import itertools
-import math
 import logging
+import math
 import os
 import re
 import tomllib
@@ -28,6 +28,7 @@ from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import STATUS
 from natmetric.scenes.slope.accuracy import check_accuracy
 from natmetric.scenes.slope.flow import SUMMARY_FIELDS, SlopeCase, column, run_slope
+from natmetric.studies.dataset import write_metadata
 from natmetric.studies.executors import (
     check_jobs,
     connect,
@@ -35,7 +36,6 @@ from natmetric.studies.executors import (
     run_local,
     signals_raise,
 )
-from natmetric.studies.dataset import write_metadata
 from natmetric.studies.store import (
     ERROR,
     SweepStore,
@@ -235,8 +235,21 @@ def paper_preset(
 
 
 def preset(name: str, accuracy: float | None = None) -> list[SlopeCase]:
-    """`paper` (:func:`paper_preset`), `paper-a1`, `paper-a2`, `shake`, and `-quick`
-    variants of each."""
+    """A named list of slope cases.
+
+    Parameters
+    ----------
+    name : str
+        ``paper`` (the paper's 1490 cases over the Fig. A1 and Fig. A2 boxes,
+        :func:`paper_preset`), ``paper-a1``, ``paper-a2``, ``shake`` (the shaken
+        layer), each also as ``NAME-quick`` (a few dozen cases).
+    accuracy : float, optional
+        The target relative error that picks each case's cells.
+
+    Returns
+    -------
+    list of SlopeCase
+    """
     quick = name.endswith("-quick")
     base = name.removesuffix("-quick")
     if base == "shake":
@@ -249,8 +262,22 @@ def preset(name: str, accuracy: float | None = None) -> list[SlopeCase]:
 
 
 def load_cases(source: str, accuracy: float | None = None) -> list[SlopeCase]:
-    """Cases from a CSV file, a TOML grid or a preset; ``accuracy`` picks the cells of
-    every case that does not give them (natmetric.scenes.slope.accuracy.cells_for)."""
+    """Slope cases from a CSV file, a TOML grid or a preset, each checked.
+
+    Parameters
+    ----------
+    source : str
+        ``cases.csv`` (a row per case, columns h, forcing, yield, t_star, t_end
+        and optionally cells, cfl, omega, accuracy), ``grid.toml`` (each key a
+        number or a list: the Cartesian product) or a preset name.
+    accuracy : float, optional
+        Picks the cells of every case that does not give them
+        (natmetric.scenes.slope.accuracy.cells_for).
+
+    Returns
+    -------
+    list of SlopeCase
+    """
     if accuracy is not None:
         check_accuracy(accuracy)
     p = Path(source)
