@@ -36,6 +36,7 @@ nav:
       - Results, files and figures: guide/results.md
       - Sweeps and guarantees: guide/sweeps.md
       - Write your own scene: guide/scenes.md
+      - Drying and cracks: guide/drying.md
       - Other scenes: guide/other-scenes.md
       - Speed and accuracy: guide/accuracy.md
       - What the derivations check: guide/verify.md

@@ -13,6 +13,9 @@ natmetric derives its law, generates its kernel and integrates it::
     ds = result.to_dataset()                         # xarray: alpha, sigma, U on (time, zeta)
     table = nm.sweep(nm.preset("paper-a2-quick"))    # pandas DataFrame, one row per case
 
+    drying = nm.DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3)
+    nm.crack("slope", case, drying).summary()        # then drying: where and how it cracks
+
     scene = nm.get_scene("slope")                    # or nm.Scene(...) of your own
     law = nm.derive(scene)                           # the derived rates, each step checked
     run = nm.run(scene, {"h": 2.0})                  # status, regime, observables
@@ -69,6 +72,9 @@ _LAZY = {
     "to_parquet": ("natmetric.scenes.slope.sweep", "to_parquet"),
     "to_netcdf": ("natmetric.studies.dataset", "to_netcdf"),
     "plots": ("natmetric.studies.plots", None),
+    "DryingCase": ("natmetric.scenes.drying.flow", "DryingCase"),
+    "dry": ("natmetric.scenes.drying.flow", "dry"),
+    "crack": ("natmetric.scenes.drying.history", "crack"),
 }
 
 __all__ = [

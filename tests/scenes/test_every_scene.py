@@ -63,7 +63,14 @@ def test_every_scene_contributes_fresh_kernels_and_its_subcommands(name):
     modules = {t.module for t in committed.targets()}
     assert {m for m, _ in entry.kernels} <= modules
     commands = set(build_parser()._subparsers._group_actions[0].choices)
-    assert name in commands or not entry.commands
+    if entry.commands:  # the subcommands the scene adds are on the command line
+        import argparse
+
+        from natmetric.scenes.entry import resolve
+
+        own = argparse.ArgumentParser().add_subparsers()
+        resolve(entry.commands)(own)
+        assert own.choices and set(own.choices) <= commands
 
 
 def test_the_committed_kernels_are_fresh():

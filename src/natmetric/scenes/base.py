@@ -242,6 +242,12 @@ class Scene:
         {state variable: parameter}: the variable held at the parameter's value, its
         rate equation solved for the SOLVED drive rates (named d<function>_dt, usable
         in observables); held variables are parameters, not fields.
+    contraction:
+        The parameter giving the rate R (1/tau0) at which the natural metric contracts
+        isotropically, d_t g^nat_ij = -2 R f(t) g^nat_ij besides (d7) (drying: the
+        paste shrinks, section V A); f(t) is the schedule's factor.  The map must keep
+        det(g_nat g^-1) = 1 under it (the layer thins): 2 tr L + 2 n_d R f = 0 is
+        checked.  Empty: no contraction.
     velocities:
         For each map function moved by the momentum equation, the name of its
         velocity field: {X(zeta, t): "U"}.
@@ -282,6 +288,7 @@ class Scene:
     observables: Mapping[str, sp.Expr | str] = field(default_factory=dict)
     held: Mapping[str, str] = field(default_factory=dict)
     doc: str = ""
+    contraction: str = ""
 
     def __post_init__(self) -> None:
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", self.name or ""):
@@ -322,6 +329,10 @@ class Scene:
         for name in (self.schedule.off, self.schedule.omega):
             if name and name not in self.params:
                 raise NatmetricInputError(f"scene {self.name}: schedule names unknown {name!r}")
+        if self.contraction and self.contraction not in self.params:
+            raise NatmetricInputError(
+                f"scene {self.name}: contraction names unknown parameter {self.contraction!r}"
+            )
 
     @property
     def n_d(self) -> int:
@@ -380,6 +391,8 @@ class Scene:
             h.update(b"|")
 
         for name in self.__dataclass_fields__:
+            if name == "contraction" and not self.contraction:
+                continue  # declarations without it keep the digest they had
             h.update(name.encode())
             put(getattr(self, name))
         law = self.plasticity

@@ -287,10 +287,24 @@ def derive(scene: Scene) -> DerivedScene:
     G = F_inv * B * F_inv.T  # g_nat^ij from b
     g_inv = geom.inverse_metric
     Gdot = relaxation_rate(G, g_inv, NU, K)
+    R = P[scene.contraction] * f_t if scene.contraction else sp.Integer(0)
+    Gdot = Gdot + 2 * R * G  # natural lengths shrink: g^nat_ij at -2R, g_nat^ij at +2R
     chain = Fdot * G * F.T + F * Gdot * F.T + F * G * Fdot.T
-    compact = L * B + B * L.T + NU * (K * sp.eye(n) - B)
-    _require(compare(chain, compact, method="numeric"), "(d7) for b = F g_nat^-1 F^T: "
-             "d_t b = L b + b L^T + nu (K 1 - b)", checks)  # fmt: skip
+    compact = L * B + B * L.T + 2 * R * B + NU * (K * sp.eye(n) - B)
+    what = "d_t b = L b + b L^T + 2 R f b + nu (K 1 - b)" if scene.contraction else \
+        "d_t b = L b + b L^T + nu (K 1 - b)"  # fmt: skip
+    _require(compare(chain, compact, method="numeric"), f"(d7) for b = F g_nat^-1 F^T: {what}",
+             checks)  # fmt: skip
+    if scene.contraction:  # the contraction must leave det(g_nat g^-1) = det b at 1
+        drift = sp.cancel(2 * L.trace() + 2 * n * R)
+        if drift != 0:
+            raise SceneDerivationError(
+                f"scene {scene.name}: under the contraction the map does not keep "
+                f"det(g_nat g^-1) = 1: d_t log det b = 2 tr L + 2 n_d R f = {drift}, not 0 "
+                "(let the layer thin: z = exp(s(t)) zeta with ds/dt = -n_d R f on a substrate)"
+            )
+        checks.append(("det(g_nat g^-1) = 1 kept under the contraction: 2 tr L + 2 n_d R f = 0",
+                       "exact"))  # fmt: skip
     B_inv = adjugate_plain(B) / det_plain(B)
     K_b = sp.Integer(n) / B_inv.trace()
     gnat = F.T * adjugate_plain(B) * F / det_plain(B)
@@ -373,8 +387,21 @@ def derive(scene: Scene) -> DerivedScene:
                 f"component(s) for {len(moved)} velocity field(s)"
             )
         accs = list(A.values())
-        M = sp.Matrix([[row.diff(a) for a in accs] for row in rows[: len(accs)]])
-        rhs = sp.Matrix([-row.subs({a: 0 for a in accs}) for row in rows[: len(accs)]])
+        chosen: list[int] = []  # the first components that determine the accelerations
+        for k in range(len(rows)):
+            trial = [*chosen, k]
+            coeffs = sp.Matrix([[rows[i].diff(a) for a in accs] for i in trial])
+            if coeffs.rank(simplify=True) == len(trial):
+                chosen = trial
+            if len(chosen) == len(accs):
+                break
+        if len(chosen) < len(accs):
+            raise SceneDerivationError(
+                f"scene {scene.name}: the momentum equation does not determine the "
+                f"accelerations of {', '.join(moved.values())}"
+            )
+        M = sp.Matrix([[rows[i].diff(a) for a in accs] for i in chosen])
+        rhs = sp.Matrix([-rows[i].subs({a: 0 for a in accs}) for i in chosen])
         sol = adjugate_plain(M) * rhs / det_plain(M)
         for k, X in enumerate(moved):
             a = sol[k].subs(kin)

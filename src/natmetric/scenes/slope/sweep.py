@@ -21,27 +21,21 @@ import os
 import re
 import tomllib
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import STATUS
 from natmetric.scenes.slope.accuracy import check_accuracy
 from natmetric.scenes.slope.flow import SUMMARY_FIELDS, SlopeCase, column, run_slope
-from natmetric.studies.dataset import write_metadata
-from natmetric.studies.executors import (
-    check_jobs,
-    connect,
-    run_dask,
-    run_local,
-    signals_raise,
-)
-from natmetric.studies.store import (
-    ERROR,
-    SweepStore,
-    case_key,
-    store_path,
-    write_csv_atomic,
+from natmetric.studies.store import SweepStore, case_key
+from natmetric.studies.sweeps import (  # noqa: F401 (SweepError, SweepOutcome: the API's)
+    Study,
+    SweepError,
+    SweepOutcome,
+    checked_output,
+    read_rows,
+    run_study,
+    typed_value,
 )
 
 INPUT_COLUMNS = ("h", "forcing", "yield", "t_star", "t_end", "cells", "cfl", "omega", "accuracy")
@@ -357,52 +351,17 @@ def warm(schedules: tuple[str, ...] = ("step",)) -> None:
         column(name)
 
 
-class SweepError(RuntimeError):
-    """A sweep could not finish (the cases it finished are kept in its store)."""
-
-
-@dataclass(frozen=True)
-class SweepOutcome:
-    """What a sweep did: cases run now, found finished in the store, and failed."""
-
-    written: int
-    already: int
-    failed: int
-    store: Path
-
-
 def check_output(out: Path, sources: Iterable[Path] = ()) -> Path:
-    """``out`` if a CSV can be written there, else an error saying why, before anything
-    runs: its folder must exist, it must not be a folder, nor one of the inputs."""
-    out = Path(out)
-    parent = out.parent
-    if not parent.exists():
-        raise NatmetricInputError(f"out {out}: the folder {parent} does not exist", ("out",))
-    if not parent.is_dir():
-        raise NatmetricInputError(f"out {out}: {parent} is not a folder", ("out",))
-    if out.is_dir():
-        raise NatmetricInputError(f"out {out} is a folder; give a file name", ("out",))
-    for src in sources:
-        if out.resolve() == Path(src).resolve():
-            raise NatmetricInputError(f"out {out} is also the input; give another file", ("out",))
-    if not os.access(parent, os.W_OK):
-        raise NatmetricInputError(f"out {out}: the folder {parent} is not writable", ("out",))
-    return out
+    """``out`` if a CSV can be written there (natmetric.studies.sweeps.checked_output)."""
+    return checked_output(out, sources)
+
+
+KINDS = {"int": INT_COLUMNS, "bool": BOOL_COLUMNS, "text": TEXT_COLUMNS}
 
 
 def typed(column: str, text: str | None):
     """A CSV cell back as the value that was written (see the *_COLUMNS sets)."""
-    if text in (None, "", "None"):
-        return None
-    if column in TEXT_COLUMNS:
-        return text
-    if column in BOOL_COLUMNS:
-        if text not in ("True", "False"):
-            raise ValueError(f"{column}: {text!r} is not True or False")
-        return text == "True"
-    if column in INT_COLUMNS:
-        return int(text)
-    return float(text)
+    return typed_value(column, text, KINDS)
 
 
 def _import_csv(out: Path, store: SweepStore) -> int:
@@ -467,59 +426,22 @@ def run_sweep(
     (natmetric.scenes.slope.flow.integrate_column).  ``out`` is written at the end (and
     when the sweep is interrupted), atomically, with the rows in the order of
     ``cases``; a duplicated case is run and written once."""
-    jobs = (os.cpu_count() or 1) if jobs is None else check_jobs(jobs)
     out = check_output(out, sources)
     if scheduler is not None:
         check_scheduler(scheduler)
-    first: dict[str, SlopeCase] = {}
-    for c in cases:  # a case given twice runs once
-        first.setdefault(sweep_key(c, settle), c)
-    unique = list(first.items())
-    client = None
-    if scheduler is not None:  # before the store: an unreachable cluster writes nothing
-        try:
-            client = connect(scheduler)
-        except RuntimeError as exc:
-            raise SweepError(str(exc)) from None
-    with SweepStore(store_path(out)) as store:
-        store.lock()
-        if not resume:
-            store.clear()
-        elif store.count() == 0 and out.exists():
-            _import_csv(out, store)
-        finished = store.finished()
-        todo = [(k, (c, settle)) for k, c in unique if k not in finished]
-        by_key = dict(unique)
-        counts = {"written": 0, "failed": 0}
-        if progress:
-            progress(0, len(todo))
-
-        def report(key: str, row: dict | None, error: str | None) -> None:
-            if row is None:
-                store.put(key, error_row(by_key[key], settle, error or "failed"), ERROR, error)
-                counts["failed"] += 1
-            else:
-                store.put(key, row)
-            counts["written"] += 1
-            if progress:
-                progress(counts["written"], len(todo))
-
-        restore = signals_raise()
-        try:
-            if todo and client is not None:
-                run_dask(todo, run_task, report, client=client, retries=retries,
-                         warm=warm, warm_args=(_schedules(cases),))  # fmt: skip
-            elif todo:
-                run_local(todo, run_task, report, jobs=jobs, retries=retries, warm=warm,
-                          warm_args=(_schedules(cases),), preload=[__name__])  # fmt: skip
-        finally:
-            restore()
-            if client is not None and not todo:
-                client.close()
-            write_csv_atomic(out, COLUMNS, store.rows(k for k, _ in unique))
-            write_metadata(out, {"scene": "slope", "cases": len(unique), "settle": settle,
-                                 "store": str(store.path), "columns": COLUMN_UNITS})  # fmt: skip
-    return SweepOutcome(counts["written"], len(unique) - len(todo), counts["failed"], store.path)
+    study = Study(
+        columns=COLUMNS,
+        key=lambda job: sweep_key(*job),
+        task=run_task,
+        error_row=lambda job, message: error_row(*job, message),
+        metadata={"scene": "slope", "settle": settle, "columns": COLUMN_UNITS},
+        warm=warm,
+        warm_args=(_schedules(cases),),
+        preload=(__name__,),
+        import_csv=_import_csv,
+    )
+    return run_study(study, [(c, settle) for c in cases], out, jobs=jobs, resume=resume,
+                     progress=progress, scheduler=scheduler, retries=retries)  # fmt: skip
 
 
 def check_scheduler(address: str) -> str:
@@ -541,8 +463,7 @@ def check_scheduler(address: str) -> str:
 def read_results(path: Path) -> list[dict]:
     """Rows of a sweep CSV, every value of the type it was written with (numbers,
     True/False, text; empty as None)."""
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        return [{k: typed(k, v) for k, v in row.items()} for row in csv.DictReader(fh)]
+    return read_rows(path, KINDS)
 
 
 def load_results(path: str | Path):

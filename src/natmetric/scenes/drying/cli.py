@@ -1,0 +1,128 @@
+"""The drying scene's subcommands: crack (one history, then the drying) and crack-map."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+from pathlib import Path
+
+from natmetric.errors import NatmetricInputError
+from natmetric.studies.executors import jobs_arg
+from natmetric.studies.figures import plot_target, save
+
+
+def _drying_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--dry-rate", type=float, required=True, metavar="R",
+                   help="isotropic contraction rate of the natural metric, 1/tau0")  # fmt: skip
+    p.add_argument("--strength", type=float, required=True, metavar="SC",
+                   help="tensile strength sigma_c/S: cracks start where the largest in-plane "
+                        "tension reaches it")  # fmt: skip
+    p.add_argument("--dry-until", type=float, default=float("inf"), metavar="T",
+                   help="the drying stops at T tau0 (default: never)")  # fmt: skip
+
+
+def cmd_crack(args: argparse.Namespace) -> int:
+    from natmetric.scenes.drying.flow import DryingCase
+    from natmetric.scenes.drying.history import crack
+    from natmetric.scenes.slope.cli import case_from
+
+    if args.plot:
+        plot_target(args.plot)
+    if args.history == "shake" and args.omega <= 0:
+        raise NatmetricInputError("--history shake needs --omega W > 0 (the shaking frequency)")
+    if args.history == "slope" and args.omega != 0:
+        raise NatmetricInputError("--omega shakes the layer: use --history shake")
+    case = None if args.history == "rest" else case_from(args)
+    drying = DryingCase(dry_rate=args.dry_rate, strength=args.strength, yield_=args.yield_,
+                        stop=args.dry_until)  # fmt: skip
+    result = crack(args.history, case, drying, along=args.along)
+    if args.plot and result.drying is not None:
+        from natmetric.scenes.drying.figures import onset
+
+        save(onset(result.drying), args.plot)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>26}: {value}")
+    return 0
+
+
+def cmd_crack_map(args: argparse.Namespace) -> int:
+    from natmetric.scenes.drying.study import map_cases, read_map, run_map, scaling
+    from natmetric.scenes.slope.sweep import check_scheduler
+    from natmetric.studies.executors import Interrupted
+    from natmetric.studies.progress import progress_bar
+    from natmetric.studies.store import store_path
+    from natmetric.studies.sweeps import SweepError, checked_output
+
+    out = checked_output(Path(args.out))
+    if args.plot:
+        plot_target(args.plot)
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
+    cases = map_cases(args.strength, args.dry_rate, history=args.history, h=args.h,
+                     omega=args.omega, quick=args.quick)  # fmt: skip
+    try:
+        done = run_map(cases, out, jobs=args.jobs, resume=args.resume, scheduler=args.scheduler,
+                       progress=None if args.quiet else progress_bar())  # fmt: skip
+    except (KeyboardInterrupt, Interrupted) as exc:
+        print(f"natmetric crack-map: interrupted; every finished case is in {store_path(out)} "
+              f"and {out}: rerun with --resume to do the rest", file=sys.stderr)  # fmt: skip
+        return 143 if getattr(exc, "signum", None) == signal.SIGTERM else 130
+    except SweepError as exc:
+        print(f"natmetric crack-map: error: {exc}", file=sys.stderr)
+        return 1
+    rows = read_map(out)
+    if args.plot:
+        from natmetric.scenes.drying.figures import crack_map
+
+        save(crack_map(rows), args.plot)
+    counts: dict[str, int] = {}
+    for r in rows:
+        counts[r["regime"] or r["status"]] = counts.get(r["regime"] or r["status"], 0) + 1
+    print(f"{done.written} case(s) written to {out} ({done.already} already there)")
+    print("regimes: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    for key, what in (("anisotropy_before_drying", "before drying"),
+                      ("anisotropy_onset", "at the onset")):  # fmt: skip
+        for x, fit in scaling(rows, key).items():
+            print(f"x = {x:g}: anisotropy {what} ~ {fit['prefactor']:.3g} (sigma_Y/S)^"
+                  f"{fit['power']:.3f} ({fit['cases']} cases)")  # fmt: skip
+    return 1 if done.failed else 0
+
+
+def add_commands(sub) -> None:
+    """Add ``crack`` and ``crack-map`` to the command line's subparsers."""
+    from natmetric.scenes.slope.cli import case_arguments
+
+    cr = sub.add_parser("crack", help="a history (slope, shake or rest), then drying until "
+                                      "the layer cracks: the crack's orientation")  # fmt: skip
+    cr.add_argument("--history", choices=("slope", "shake", "rest"), default="slope",
+                    help="what the layer went through before drying (default slope)")  # fmt: skip
+    cr.add_argument("--along", choices=("x", "y"), default="x",
+                    help="the direction of the slope's flow (default x)")  # fmt: skip
+    case_arguments(cr, required=False)
+    cr.set_defaults(h=2.0, forcing=0.6, yield_=0.3)
+    _drying_arguments(cr)
+    cr.add_argument("--json", action="store_true", help="print one JSON object")
+    cr.add_argument("--plot", metavar="FILE", help="draw the tensions at the onset depth (PNG)")
+    cr.set_defaults(func=cmd_crack)
+
+    cm = sub.add_parser("crack-map", help="the memory phase diagram: crack patterns over "
+                                          "sigma_Y/S and the forcing")  # fmt: skip
+    _drying_arguments(cm)
+    cm.add_argument("--history", choices=("slope", "shake"), default="slope")
+    cm.add_argument("--h", type=float, default=2.0, help="H / l0 (default 2)")
+    cm.add_argument(
+        "--omega", type=float, default=0.5, help="shaking frequency in 1/tau0 (default 0.5)"
+    )
+    cm.add_argument("--out", required=True, help="output CSV (its store beside it)")
+    cm.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
+    cm.add_argument("--resume", action="store_true", help="keep the cases already in --out")
+    cm.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask scheduler")
+    cm.add_argument("--plot", metavar="FILE", help="draw the phase diagram to FILE (PNG)")
+    cm.add_argument("--quick", action="store_true", help="a 6-case map for a first look")
+    cm.set_defaults(func=cmd_crack_map)

@@ -1,0 +1,172 @@
+"""Running many cases of any kind into a durable store: the machinery behind every sweep.
+
+A :class:`Study` says how one kind of case becomes a row: its store key, the
+picklable task a worker runs, the row of a case that failed, the CSV columns
+and what to write beside the CSV.  :func:`run_study` runs cases into the
+sweep store next to the output (natmetric.studies.store), on local worker
+processes or a Dask cluster (natmetric.studies.executors), and exports the CSV:
+
+* every finished case is committed as it arrives, so nothing finished is lost;
+* ``resume`` keeps the store's finished cases and runs only the rest;
+* a case given twice runs once; a case that raises is stored as an error row
+  with its message, and the others go on;
+* Ctrl-C and SIGTERM stop the workers and export what finished.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from natmetric.studies.dataset import write_metadata
+from natmetric.studies.executors import check_jobs, connect, run_dask, run_local, signals_raise
+from natmetric.studies.store import ERROR, SweepStore, store_path, write_csv_atomic
+
+
+class SweepError(RuntimeError):
+    """A sweep that could not run (an unreachable cluster); nothing was written."""
+
+
+@dataclass
+class SweepOutcome:
+    """What a sweep did: rows written now, cases already in the store, cases failed."""
+
+    written: int
+    already: int
+    failed: int
+    store: Path
+
+
+@dataclass(frozen=True)
+class Study:
+    """How one kind of case becomes a row of a sweep (see the module docstring).
+
+    ``key(job)``: the exact identity of a job in the store; ``task(job)``: its row
+    (module-level, so that workers can run it); ``error_row(job, message)``: the
+    row of a job that failed; ``columns``: the CSV's; ``metadata``: written beside
+    the CSV (OUT.json); ``warm``: run once in every worker before its first job;
+    ``import_csv(out, store)``: fill an empty store from an existing CSV (resume).
+    """
+
+    columns: tuple[str, ...]
+    key: Callable[[Any], str]
+    task: Callable[[Any], dict]
+    error_row: Callable[[Any, str], dict]
+    metadata: dict = field(default_factory=dict)
+    warm: Callable | None = None
+    warm_args: tuple = ()
+    preload: tuple[str, ...] = ()
+    import_csv: Callable[[Path, SweepStore], int] | None = None
+
+
+def run_study(
+    study: Study,
+    jobs_in: list,
+    out: Path,
+    *,
+    jobs: int | None = None,
+    resume: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    scheduler: str | None = None,
+    retries: int = 2,
+) -> SweepOutcome:
+    """Run ``jobs_in`` into the store next to ``out`` and export ``out`` from it, the rows
+    in the order of ``jobs_in`` (checked paths and addresses are the caller's)."""
+    jobs = (os.cpu_count() or 1) if jobs is None else check_jobs(jobs)
+    first: dict[str, Any] = {}
+    for job in jobs_in:  # a case given twice runs once
+        first.setdefault(study.key(job), job)
+    unique = list(first.items())
+    client = None
+    if scheduler is not None:  # before the store: an unreachable cluster writes nothing
+        try:
+            client = connect(scheduler)
+        except RuntimeError as exc:
+            raise SweepError(str(exc)) from None
+    with SweepStore(store_path(out)) as store:
+        store.lock()
+        if not resume:
+            store.clear()
+        elif store.count() == 0 and out.exists() and study.import_csv is not None:
+            study.import_csv(out, store)
+        finished = store.finished()
+        todo = [(k, job) for k, job in unique if k not in finished]
+        by_key = dict(unique)
+        counts = {"written": 0, "failed": 0}
+        if progress:
+            progress(0, len(todo))
+
+        def report(key: str, row: dict | None, error: str | None) -> None:
+            if row is None:
+                store.put(key, study.error_row(by_key[key], error or "failed"), ERROR, error)
+                counts["failed"] += 1
+            else:
+                store.put(key, row)
+            counts["written"] += 1
+            if progress:
+                progress(counts["written"], len(todo))
+
+        restore = signals_raise()
+        try:
+            if todo and client is not None:
+                run_dask(todo, study.task, report, client=client, retries=retries,
+                         warm=study.warm, warm_args=study.warm_args)  # fmt: skip
+            elif todo:
+                run_local(todo, study.task, report, jobs=jobs, retries=retries, warm=study.warm,
+                          warm_args=study.warm_args, preload=list(study.preload))  # fmt: skip
+        finally:
+            restore()
+            if client is not None and not todo:
+                client.close()
+            write_csv_atomic(out, study.columns, store.rows(k for k, _ in unique))
+            write_metadata(out, {**study.metadata, "cases": len(unique),
+                                 "store": str(store.path)})  # fmt: skip
+    return SweepOutcome(counts["written"], len(unique) - len(todo), counts["failed"], store.path)
+
+
+def typed_value(column: str, text: str | None, kinds: dict[str, frozenset]):
+    """A CSV cell back as the value that was written: ``kinds`` gives the "text", "bool"
+    and "int" columns; every other column is a float; empty is None."""
+    if text in (None, "", "None"):
+        return None
+    if column in kinds.get("text", ()):
+        return text
+    if column in kinds.get("bool", ()):
+        if text not in ("True", "False"):
+            raise ValueError(f"{column}: {text!r} is not True or False")
+        return text == "True"
+    if column in kinds.get("int", ()):
+        return int(text)
+    return float(text)
+
+
+def read_rows(path: Path, kinds: dict[str, frozenset]) -> list[dict]:
+    """The rows of a sweep CSV, every value typed as it was written (:func:`typed_value`)."""
+    import csv
+
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        return [{k: typed_value(k, v, kinds) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
+def checked_output(out: Path, sources: Iterable[Path] = ()) -> Path:
+    """``out`` if a CSV can be written there, else an error saying why, before anything
+    runs: its folder must exist, it must not be a folder, nor one of the inputs."""
+    from natmetric.errors import NatmetricInputError
+
+    out = Path(out)
+    parent = out.parent
+    if not parent.exists():
+        raise NatmetricInputError(f"out {out}: the folder {parent} does not exist", ("out",))
+    if not parent.is_dir():
+        raise NatmetricInputError(f"out {out}: {parent} is not a folder", ("out",))
+    if out.is_dir():
+        raise NatmetricInputError(f"out {out} is a folder; give a file name", ("out",))
+    for src in sources:
+        if out.resolve() == Path(src).resolve():
+            raise NatmetricInputError(f"out {out} is also the input; give another file", ("out",))
+    if not os.access(parent, os.W_OK):
+        raise NatmetricInputError(f"out {out}: the folder {parent} is not writable", ("out",))
+    return out

@@ -1,0 +1,143 @@
+"""natmetric.scenes.drying: the drying stage, crack onset and orientation, section V A."""
+
+import json
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from natmetric.cli import main
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes.drying.declaration import scene as drying_scene
+from natmetric.scenes.drying.flow import DryingCase, dry, rest_state
+from natmetric.scenes.drying.history import (
+    closed_form_onset,
+    crack,
+    elastic_coefficients,
+    elastic_tensions,
+    run_history,
+)
+from natmetric.scenes.law import SceneDerivationError, derive
+from natmetric.scenes.slope.flow import SlopeCase
+
+FIG_E = SlopeCase(h=5, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
+ISOTROPIC = np.vstack([np.ones((3, 5)), np.zeros((3, 5))])
+
+
+def test_a_layer_that_never_yielded_dries_to_isotropic_tension():
+    """rho G_x H = 0.45 sigma_Y < sigma_Y/2: the layer only rang elastically."""
+    case = SlopeCase(h=2, forcing=0.45 * 0.3, yield_=0.3, t_star=100, t_end=200)
+    r = crack("slope", case, DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3))
+    s = r.summary()
+    assert s["history"]["regime"] == "elastic"
+    assert s["sigma_xx_onset"] == s["sigma_yy_onset"] and s["crack_normal"] == "isotropic"
+    assert s["anisotropy_before_drying"] == 0.0 and s["regime"] == "no-memory"
+
+
+def test_fig_e_then_drying_cracks_across_the_flow():
+    """(*r): the flow leaves a streamwise tension; drying at sigma_c/S = 0.3 (above the
+    residual tension, below the tension at which drying alone yields) cracks it along x."""
+    s = crack("slope", FIG_E, DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3)).summary()
+    assert s["crack_normal"] == "x" and s["regime"] == "memory"
+    assert s["tension_ratio"] > 1 and s["sigma_xx_onset"] == pytest.approx(0.3)
+    assert 0 < s["tension_before_drying"] < 0.3 and not s["yielded_while_drying"]
+    alone = dry(ISOTROPIC, np.linspace(0, 1, 5), DryingCase(dry_rate=0.01, strength=0.3,
+                                                            yield_=0.3))  # fmt: skip
+    assert not alone.yielded_while_drying  # 0.3 is below the tension drying alone yields at
+
+
+def test_the_other_strengths_cracks_at_rest_and_drying_past_yield():
+    h = run_history("slope", FIG_E)
+    at_rest = dry(h.b, h.zeta, DryingCase(dry_rate=0.01, strength=0.1, yield_=0.3))
+    assert at_rest.regime == "cracked-at-rest" and at_rest.crack_normal == "x"
+    assert at_rest.t_onset == 0.0
+    past = dry(h.b, h.zeta, DryingCase(dry_rate=0.01, strength=0.8, yield_=0.3))
+    # past yield the tension saturates below the strength and the memory relaxes away
+    assert past.regime == "no-cracks" and past.yielded_while_drying
+    assert past.anisotropy_end < 0.05 * past.anisotropy_before_drying
+
+
+def test_forcing_along_y_cracks_across_y():
+    """A test of the frame: the same slope declared along y."""
+    case = SlopeCase(h=2, forcing=0.6, yield_=0.3, t_star=100, t_end=200)
+    along_x = crack("slope", case, DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3))
+    along_y = crack("slope", case, DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3), "y")
+    x, y = along_x.summary(), along_y.summary()
+    assert x["crack_normal"] == "x" and y["crack_normal"] == "y"
+    assert y["sigma_yy_onset"] == pytest.approx(0.3) and y["sigma_xx_onset"] < 0.3
+    # the same physics in the other frame: the two runs agree to the scheme's rounding
+    assert y["tension_ratio"] == pytest.approx(x["tension_ratio"], rel=1e-6)
+
+
+def test_the_shaken_layer_leaves_a_memory_along_the_shaking():
+    case = SlopeCase(h=2, forcing=0.45, yield_=0.3, t_star=100, t_end=200, omega=0.5)
+    s = crack("shake", case, DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3)).summary()
+    assert s["crack_normal"] == "x" and s["anisotropy_before_drying"] > 0.05
+
+
+def test_drying_alone_stays_isotropic_and_its_elastic_limit_is_the_closed_form():
+    r = dry(ISOTROPIC, np.linspace(0, 1, 5), DryingCase(dry_rate=0.01, strength=0.45,
+                                                        yield_=0.99))  # fmt: skip
+    b = r.history
+    assert np.array_equal(b[:, 0], b[:, 1]) and not b[:, 3].any()  # isotropic in the plane
+    sxx, _ = elastic_tensions(ISOTROPIC[:, 0], 0.01, r.times)
+    assert np.abs(b[:, 0, 0] - b[:, 2, 0] - sxx).max() < 1e-9
+    assert elastic_coefficients() == (2.0, 2.0, -4.0)
+    assert r.t_onset == pytest.approx(closed_form_onset(0.45, 0.01), rel=1e-4)
+    assert r.crack_normal == "isotropic" and r.tension_ratio == 1.0
+
+
+def test_the_contraction_must_keep_the_determinant():
+    """The law refuses a drying map that does not thin: det(g_nat g^-1) would drift."""
+    good = drying_scene()
+    law = derive(good)
+    assert any("kept under the contraction" in what for what, _ in law.checks)
+    xi, eta, zeta = good.labels
+    from dataclasses import replace
+
+    rigid = replace(good, map=(xi, eta, zeta), drive={})
+    with pytest.raises(SceneDerivationError, match="det"):
+        derive(rigid)
+    half = replace(good, drive={next(iter(good.drive)): -sp.Symbol("dry_rate", real=True)})
+    with pytest.raises(SceneDerivationError, match="det"):
+        derive(half)
+
+
+def test_rest_state_removes_the_shear_in_any_direction():
+    g = 0.3
+    sheared_x = np.array([[1 + g * g], [1.0], [1.0], [0.0], [g], [0.0]])
+    sheared_y = np.array([[1.0], [1 + g * g], [1.0], [0.0], [0.0], [g]])
+    for b in (sheared_x, sheared_y):
+        assert np.allclose(rest_state(b)[:, 0], [1, 1, 1, 0, 0, 0], atol=1e-15)
+
+
+def test_bad_drying_input_names_the_parameter():
+    for kw, name in (({"dry_rate": 0}, "dry_rate"), ({"strength": -1}, "strength"),
+                     ({"yield_": 1.2}, "yield_"), ({"dry_rate": 1e-9}, "dry_rate")):  # fmt: skip
+        args = {"dry_rate": 0.01, "strength": 0.3, "yield_": 0.3, **kw}
+        with pytest.raises(NatmetricInputError, match=name):
+            DryingCase(**args)
+
+
+def test_the_crack_command_prints_the_keys(capsys):
+    assert main(["crack", "--h", "5", "--forcing", "0.6", "--yield", "0.3", "--dry-rate",
+                 "0.01", "--strength", "0.3", "--json"]) == 0  # fmt: skip
+    out = json.loads(capsys.readouterr().out)
+    for key in ("crack_normal", "tension_ratio", "sigma_xx_onset", "sigma_yy_onset",
+                "shrinkage_onset", "zeta_onset", "anisotropy_before_drying", "status",
+                "regime"):  # fmt: skip
+        assert key in out, key
+    assert main(["crack", "--dry-rate", "0", "--strength", "0.3"]) == 2
+    assert "--dry-rate must be > 0" in capsys.readouterr().err
+    assert main(["crack", "--history", "shake", "--dry-rate", "0.01", "--strength", "0.3"]) == 2
+
+
+def test_a_drying_that_stops_holds_its_tension_where_nothing_yields():
+    r = dry(ISOTROPIC, np.linspace(0, 1, 5), DryingCase(dry_rate=0.01, strength=0.9,
+                                                        yield_=0.99, stop=5.0))  # fmt: skip
+    assert r.regime == "no-cracks"
+    tension = r.history[:, 0, 0] - r.history[:, 2, 0]
+    after = r.times > 5.0 + 1e-9
+    assert np.ptp(tension[after]) < 1e-12 and tension[after][0] > 0.28  # held, elastic
+    with pytest.raises(NatmetricInputError, match="stop"):
+        DryingCase(dry_rate=0.01, strength=0.3, yield_=0.3, stop=0)
