@@ -37,6 +37,7 @@ nav:
       - Sweeps and guarantees: guide/sweeps.md
       - Write your own scene: guide/scenes.md
       - Drying and cracks: guide/drying.md
+      - From the rheometer to a prediction: guide/rheometry.md
       - Other scenes: guide/other-scenes.md
       - Speed and accuracy: guide/accuracy.md
       - What the derivations check: guide/verify.md

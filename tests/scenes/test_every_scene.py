@@ -47,10 +47,15 @@ def test_the_declaration_derives_the_committed_kernels_rates(name):
         state = np.array(kernel.INITIAL) + np.array([rng.uniform(-0.3, 0.3) for _ in syms])
         if not law.reduced:  # b on det b = 1, where the kernel's K is (r3)
             n_b = len(law.state)
-            det = float(
-                sp.Matrix(law.b).det().subs(dict(zip(syms[:n_b], state[:n_b], strict=False)))
-            )
-            state[:n_b] /= det ** (1 / law.scene.n_d)
+            at = dict(zip(syms[:n_b], state[:n_b], strict=False))
+            at.update({sym: values[n] for n, sym in scene.symbols().items()})  # held ones
+            if scene.held:  # a held component is fixed: solve det b = 1 for the first field
+                det = sp.Matrix(law.b).det().subs({k: v for k, v in at.items() if k != syms[0]})
+                a1, a0 = sp.Poly(det, syms[0]).all_coeffs()
+                state[0] = float((1 - a0) / a1)
+            else:
+                det = float(sp.Matrix(law.b).det().subs(at))
+                state[:n_b] /= det ** (1 / law.scene.n_d)
         grads = [rng.uniform(-0.5, 0.5) for _ in syms]
         ours = fn(*state, *grads, *[values[n] for n in scene.params])
         ref = kernel.rates(*state, *grads, *committed_parameters(values))

@@ -28,8 +28,11 @@ import numpy as np
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import OK, STATUS, OdeProblem
 
-#: RK4 step (tau0) and the samples in which the onset is looked for.
+#: RK4 step (tau0) and the samples in which the onset is looked for.  Slow drying
+#: (R < 1e-3/tau0) takes longer steps, 2e-5/R, up to DT_MAX: the relaxation rate nu is
+#: at most 1/tau0, so RK4 stays stable and the drying moves little in a step.
 DT = 0.02
+DT_MAX = 0.5
 SAMPLE_EVERY = 5
 #: the most steps a drying run takes (a drying rate below about 1e-5/tau0 needs more)
 MAX_STEPS = 2_000_000
@@ -94,13 +97,18 @@ class DryingCase:
                 raise NatmetricInputError(
                     f"{name} must be {valid}, got {getattr(self, name)}", (name,)
                 )
-        steps = self.t_max / DT
+        steps = self.t_max / self.dt
         if steps > MAX_STEPS:
             raise NatmetricInputError(
                 f"dry_rate {self.dry_rate:g} needs {steps:.3g} steps to shrink by "
                 f"{self.max_shrinkage:g}; at most {MAX_STEPS:.0e}: raise dry_rate",
                 ("dry_rate",),
             )
+
+    @property
+    def dt(self) -> float:
+        """The RK4 step (tau0): DT, longer for slow drying (see DT_MAX)."""
+        return min(DT_MAX, max(DT, 2e-5 / self.dry_rate))
 
     @property
     def t_max(self) -> float:
@@ -235,7 +243,7 @@ def dry(b: np.ndarray, zeta: np.ndarray, case: DryingCase) -> DryingResult:
     lam1, lam2, _ = principal(*in_plane(b0))
     aniso0 = float(np.max(lam1 - lam2))
     tension0 = float(np.max(lam1))
-    n_steps = math.ceil(case.t_max / DT)
+    n_steps = math.ceil(case.t_max / case.dt)
     n_samples = n_steps // SAMPLE_EVERY + 1
     nodes = b0.shape[1]
     hist = np.full((n_samples, 6, nodes), np.nan)
@@ -243,7 +251,7 @@ def dry(b: np.ndarray, zeta: np.ndarray, case: DryingCase) -> DryingResult:
     # the contraction's schedule: "step", on for t < stop (the kernel's SCHEDULES[0])
     p_off = np.array([0.0, case.dry_rate, case.yield_, case.t_max])
     sched = np.array([case.stop, 0.0])
-    problem = OdeProblem(DT, p, p_off, 0, sched, SAMPLE_EVERY, RUNAWAY_LIMIT)
+    problem = OdeProblem(case.dt, p, p_off, 0, sched, SAMPLE_EVERY, RUNAWAY_LIMIT)
     status = OK
     yielded = False
     eps_y = case.yield_**2
@@ -256,7 +264,7 @@ def dry(b: np.ndarray, zeta: np.ndarray, case: DryingCase) -> DryingResult:
             status = st
     valid = np.isfinite(hist).all(axis=(1, 2))
     hist = hist[valid]
-    times = np.nonzero(valid)[0] * SAMPLE_EVERY * DT
+    times = np.nonzero(valid)[0] * SAMPLE_EVERY * case.dt
     eps = hist[:, 0] + hist[:, 1] + hist[:, 2] - 3.0
     sxx, syy, sxy = (hist[:, 0] - hist[:, 2], hist[:, 1] - hist[:, 2], hist[:, 3])
     l1, l2, _ = principal(sxx, syy, sxy)

@@ -1,0 +1,104 @@
+"""The rheometer's figures, as rheologists draw them: log-log where usual, units labelled."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from natmetric.studies.figures import axes_for, colormap
+
+
+def _unit(ds, name: str, si: bool) -> tuple[str, str]:
+    """(variable, unit) of a stress-like variable, in SI when the dataset has it."""
+    if si and f"{name}_Pa" in ds:
+        return f"{name}_Pa", "Pa"
+    return name, "S"
+
+
+def flow_curve(ds, ax=None):
+    """Steady shear stress against the shear rate (log-log), with the closed form of (*3)."""
+    fig, ax = axes_for(ax)
+    si = "shear_rate_per_s" in ds.coords
+    x = ds["shear_rate_per_s"].values if si else ds["shear_rate"].values
+    s, unit = _unit(ds, "sigma", si)
+    c, _ = _unit(ds, "sigma_closed_form", si)
+    ax.loglog(x, ds[s].values, "o", mfc="none", label="integrated to steady")
+    ax.loglog(x, ds[c].values, "k-", lw=1, label="closed form, (*3)")
+    ax.set_xlabel(f"shear rate [{'1/s' if si else '1/tau0'}]")
+    ax.set_ylabel(f"shear stress [{unit}]")
+    ax.set_title(f"steady flow curve, sigma_Y/S = {ds.attrs['yield']:g}", fontsize=9)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def time_series(ds, ax=None):
+    """A transient protocol (startup, creep, relaxation, step strain): the shear stress
+    and N1 against time, and the strain where the protocol records it."""
+    fig, ax = axes_for(ax, figsize=(6.0, 4.2))
+    t = ds["time"].values
+    ax.plot(t, ds["sigma"].values, color="k", label=r"$\sigma_{xz}/S$")
+    ax.plot(t, ds["n1"].values, color="tab:red", lw=0.8, label=r"$N_1/S$")
+    ax.set_xlabel(f"{ds['time'].attrs.get('long_name', 'time')} [tau0]")
+    ax.set_ylabel("stress [S]")
+    if "strain" in ds and ds.attrs.get("protocol") == "creep":
+        twin = ax.twinx()
+        twin.plot(t, ds["strain"].values, color="tab:blue", label="strain")
+        twin.set_ylabel("shear strain [1]", color="tab:blue")
+    for key in ("closed_form_residual", "closed_form_stress"):
+        v = ds.attrs.get(key)
+        if isinstance(v, float):
+            ax.axhline(v, color="0.5", ls="--", lw=0.8, label=key.replace("_", " "))
+    ax.set_title(f"{ds.attrs.get('protocol')}, sigma_Y/S = {ds.attrs['yield']:g}", fontsize=9)
+    ax.legend(fontsize=7)
+    return fig
+
+
+def moduli(ds, ax=None):
+    """G' and G'' of the first harmonic (log-log) against the frequency (SAOS) or the
+    strain amplitude (LAOS, with I3/I1 and the crossover)."""
+    fig, ax = axes_for(ax)
+    axis = "omega" if "omega" in ds.coords else "strain_amplitude"
+    x = ds[axis].values
+    si = "G_storage_Pa" in ds
+    g1, unit = _unit(ds, "G_storage", si)
+    g2, _ = _unit(ds, "G_loss", si)
+    ax.loglog(x, np.abs(ds[g1].values), "o-", ms=3, label="G'")
+    pos = ds[g2].values > 1e-6 * np.abs(ds[g1].values)  # G'' = 0 (to round-off) not drawn
+    ax.loglog(x[pos], ds[g2].values[pos], "s-", ms=3, label="G'' (where > 0)")
+    if axis == "strain_amplitude":
+        ax.axvline(ds.attrs["yield_amplitude"], color="0.5", ls=":", lw=0.8,
+                   label="elastic stress at yield")  # fmt: skip
+        cross = ds.attrs.get("crossover_amplitude")
+        if isinstance(cross, float):
+            ax.axvline(cross, color="k", ls="--", lw=0.8, label="crossover G' = G''")
+        twin = ax.twinx()
+        twin.semilogx(x, ds["I3_I1"].values, color="0.6", lw=0.8)
+        twin.set_ylabel("I3/I1", color="0.5")
+    top = float(np.abs(ds[g1].values).max())
+    shown = np.concatenate([np.abs(ds[g1].values), ds[g2].values[pos]])
+    ax.set_ylim(max(1e-4 * top, 0.5 * float(shown.min())), 2 * top)  # not the rounding
+    ax.set_xlabel("angular frequency [1/tau0]" if axis == "omega" else "strain amplitude [1]")
+    ax.set_ylabel(f"modulus [{unit}]")
+    y = ds.attrs["yield"]
+    title = (f"frequency sweep at amplitude {ds.attrs['amplitude']:.3g}" if axis == "omega"
+             else f"amplitude sweep at omega = {ds.attrs['omega']:g}/tau0")  # fmt: skip
+    ax.set_title(f"{title}, sigma_Y/S = {y:g}", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    return fig
+
+
+def lissajous(cycles: list, ax=None):
+    """Lissajous-Bowditch curves: stress against strain and against strain rate, one per
+    oscillation Dataset in ``cycles`` (natmetric.scenes.rheo.flow.oscillation)."""
+    fig, axes = axes_for(ax, 1, 2, figsize=(10, 4.2))
+    cmap = colormap("viridis")
+    for k, ds in enumerate(cycles):
+        c = cmap(k / max(1, len(cycles) - 1))
+        label = f"amplitude {ds.attrs['amplitude']:.3g}"
+        axes[0].plot(ds["strain"].values, ds["sigma"].values, color=c, label=label)
+        axes[1].plot(ds["strain_rate"].values, ds["sigma"].values, color=c)
+    axes[0].set_xlabel("shear strain [1]")
+    axes[1].set_xlabel("shear rate [1/tau0]")
+    for a in axes:
+        a.set_ylabel("shear stress [S]")
+    axes[0].legend(fontsize=7)
+    return fig

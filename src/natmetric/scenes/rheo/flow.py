@@ -1,0 +1,461 @@
+"""The standard rheometric protocols on homogeneous 3-D simple shear, each as a Dataset.
+
+Every protocol integrates a committed kernel generated from the declarations of
+:mod:`natmetric.scenes.rheo.declaration` (RK4) in the units of section IV D:
+stress in S, time in tau0 = eta_p/S, the shear rate in 1/tau0.  Each returns an
+:class:`xarray.Dataset` whose variables carry long_name and units, and whose
+attributes hold the protocol, its parameters and the summary numbers (the
+overshoot, the residual stress, the crossover, ...).  ``material=`` (a
+:class:`Material`) adds the same curves in SI units.
+
+* :func:`flow_curve`: steady stress against rate, beside the closed form of
+  steady 3-D shear from (*3) (:func:`steady_stress`);
+* :func:`startup`: the stress growth at a constant rate, its overshoot;
+* :func:`creep`: the strain under a constant stress (an elastic step, then flow
+  above yield);
+* :func:`relaxation`: the stress after cessation of steady shear, and the
+  residual stress it relaxes to, beside its closed form at Eps = (sigma_Y/S)^2;
+* :func:`step_strain`: the stress after a strain step;
+* :func:`oscillation`, :func:`saos` and :func:`laos`: G', G'' of the first
+  harmonic, I3/I1 and the Lissajous-Bowditch curves.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import OK, STATUS, OdeProblem
+
+DT = 0.005  # tau0, RK4
+SAMPLE = 0.05  # tau0 between samples of the time series
+MAX_STEPS = 20_000_000
+COMPONENTS = ("bxx", "byy", "bzz", "bxy", "bxz", "byz")
+
+
+@dataclass(frozen=True)
+class Material:
+    """A paste's parameters in SI units: S (Pa), sigma_Y (Pa), eta_p (Pa s)."""
+
+    S: float
+    sigma_Y: float
+    eta_p: float
+
+    def __post_init__(self) -> None:
+        for name in ("S", "sigma_Y", "eta_p"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise NatmetricInputError(f"{name} must be a finite number, got {v!r}", (name,))
+        if not (self.S > 0 and self.eta_p > 0 and 0 <= self.sigma_Y < self.S):
+            raise NatmetricInputError(
+                f"the material needs S > 0, eta_p > 0 and 0 <= sigma_Y < S, got S = {self.S}, "
+                f"sigma_Y = {self.sigma_Y}, eta_p = {self.eta_p}",
+                ("S", "sigma_Y", "eta_p"),
+            )
+
+    @property
+    def tau0(self) -> float:
+        """The relaxation time eta_p/S (s)."""
+        return self.eta_p / self.S
+
+    @property
+    def yield_(self) -> float:
+        """sigma_Y/S."""
+        return self.sigma_Y / self.S
+
+
+def _check(name: str, v, valid: str, ok) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+        raise NatmetricInputError(f"{name} must be a number, got {v!r}", (name,))
+    v = float(v)
+    if not (math.isfinite(v) and ok(v)):
+        raise NatmetricInputError(f"{name} must be {valid}, got {v}", (name,))
+    return v
+
+
+def _yield(v) -> float:
+    return _check("yield_", v, "in [0, 1) (sigma_Y/S)", lambda x: 0 <= x < 1)
+
+
+@cache
+def kernel(name: str):
+    """A committed rheometer kernel: ``rate``, ``oscillation`` or ``stress``."""
+    import importlib
+
+    return importlib.import_module(f"natmetric.generated.rheo_{name}_kernel")
+
+
+def _run(name: str, q0, p, sched, t_end: float, *, dt: float = DT, every: int | None = None):
+    """RK4 from q0 to t_end -> (status, times, samples[time, field]); ``p`` the kernel's
+    parameters after the schedule's factor, ``sched`` the schedule's parameters."""
+    k = kernel(name)
+    n_steps = math.ceil(t_end / dt - 1e-9)
+    if n_steps > MAX_STEPS:
+        raise NatmetricInputError(
+            f"{n_steps:.3g} steps of {dt:g} tau0 to t_end = {t_end:g}; at most {MAX_STEPS:.0e}",
+            ("t_end",),
+        )
+    dt = t_end / n_steps
+    every = every or max(1, round(SAMPLE / dt))
+    nf = len(k.FIELDS)
+    history = np.full((nf, n_steps // every + 1), np.nan)
+    p_on = np.array([1.0, *p])
+    p_off = np.array([0.0, *p])
+    kind = k.SCHEDULES.index(sched[0])
+    problem = OdeProblem(dt, p_on, p_off, kind, np.array(sched[1:], dtype=float), every, 1e6)
+    q = np.array(q0, dtype=float)
+    status, _ = k.integrate_ode(q, problem, n_steps, history)
+    ok = np.isfinite(history).all(axis=0)
+    return status, np.nonzero(ok)[0] * every * dt, history[:, ok].T
+
+
+def _rest() -> np.ndarray:
+    return np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+
+
+def _series(protocol: str, times, samples, attrs: dict, extra: dict | None = None):
+    """A protocol's Dataset on ``time``: sigma, N1, N2 (and ``extra`` variables)."""
+    import xarray as xr
+
+    from natmetric.studies.dataset import attr_value, provenance
+
+    b = {c: samples[:, i] for i, c in enumerate(COMPONENTS) if i < samples.shape[1]}
+    data = {
+        "sigma": (("time",), b["bxz"], {"long_name": "shear stress sigma_xz/S", "units": "S"}),
+        "n1": (("time",), b["bxx"] - b["bzz"],
+               {"long_name": "first normal stress difference N1/S", "units": "S"}),
+        "n2": (("time",), b["byy"] - b["bzz"],
+               {"long_name": "second normal stress difference N2/S", "units": "S"}),
+    }  # fmt: skip
+    for name, (values, long_name, units) in (extra or {}).items():
+        data[name] = (("time",), np.asarray(values, dtype=float),
+                      {"long_name": long_name, "units": units})  # fmt: skip
+    coords = {"time": (("time",), np.asarray(times, dtype=float),
+                       {"long_name": "time t", "units": "tau0"})}  # fmt: skip
+    meta = provenance(f"rheo {protocol}", {}) | attrs
+    return xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+
+
+def _si(ds, material: Material | None, stress_vars=("sigma", "n1", "n2")):
+    """Add the SI versions of a protocol's stresses and time (``material`` given)."""
+    if material is None:
+        return ds
+    for v in stress_vars:
+        if v in ds:
+            ds[f"{v}_Pa"] = ds[v] * material.S
+            ds[f"{v}_Pa"].attrs = {"long_name": ds[v].attrs["long_name"].replace("/S", ""),
+                                   "units": "Pa"}  # fmt: skip
+    if "time" in ds.coords:
+        ds = ds.assign_coords(time_s=("time", ds["time"].values * material.tau0))
+        ds["time_s"].attrs = {"long_name": "time t", "units": "s"}
+    ds.attrs.update({"S_Pa": material.S, "sigma_Y_Pa": material.sigma_Y,
+                     "eta_p_Pa_s": material.eta_p, "tau0_s": material.tau0})  # fmt: skip
+    return ds
+
+
+# --- steady shear: the closed form ---------------------------------------------------
+
+
+def steady_state(s: float, yield_: float) -> tuple[float, float, float]:
+    """Steady 3-D simple shear at shear stress s = sigma_xz/S, from the kernel's rates at
+    d_t b = 0: b_yy = b_zz = K, b_xz = s, b_xx = K + 2 s^2/K with K^3 + K s^2 = 1 (det b
+    = 1), Eps = 3 K + 2 s^2/K - 3, and the rate nu(Eps) s / K, nu of (*3).  Returns
+    (rate in 1/tau0, N1/S, K)."""
+    roots = np.roots([1.0, 0.0, s * s, -1.0])
+    K = float(max(r.real for r in roots if abs(r.imag) < 1e-9))
+    eps = 3 * K + 2 * s * s / K - 3
+    nu = max(0.0, 1.0 - yield_ / math.sqrt(eps)) if eps > 0 else 0.0
+    return nu * s / K, 2 * s * s / K, K
+
+
+def yield_stress(yield_: float) -> float:
+    """The shear stress sigma_xz/S below which steady shear does not flow: Eps(s) =
+    (sigma_Y/S)^2 (slightly above sigma_Y/S: Eps ~ s^2 (1 + ...))."""
+    from scipy.optimize import brentq
+
+    if yield_ == 0:
+        return 0.0
+
+    def eps_minus(s: float) -> float:
+        K = steady_state(s, 0.0)[2]
+        return 3 * K + 2 * s * s / K - 3 - yield_**2
+
+    hi = 1.0
+    while eps_minus(hi) < 0:
+        hi *= 2
+    return float(brentq(eps_minus, 0.0, hi, xtol=1e-15))
+
+
+def steady_stress(rate: float, yield_: float) -> float:
+    """The closed-form steady shear stress sigma_xz/S at ``rate`` (1/tau0), (*3)."""
+    from scipy.optimize import brentq
+
+    if rate <= 0:
+        return yield_stress(yield_)
+    lo = yield_stress(yield_)
+    hi = max(2 * lo, 1.0)
+    while steady_state(hi, yield_)[0] < rate:  # at large rates s ~ rate^(1/3)
+        hi *= 2
+    return float(brentq(lambda s: steady_state(s, yield_)[0] - rate, lo, hi, xtol=1e-15))
+
+
+def settle_time(rate: float, yield_: float) -> float:
+    """Long enough for the stress at ``rate`` to settle (tau0): 400 + 30 (sigma_Y/S)/rate,
+    the elastic loading up to yield and the slow relaxation just above it."""
+    return 400.0 + 30.0 * yield_ / rate
+
+
+# --- the protocols ----------------------------------------------------------------------
+
+
+def startup(rate: float, yield_: float, t_end: float | None = None, material=None):
+    """Stress growth from rest at a constant shear rate: the stress overshoot."""
+    rate = _check("rate", rate, "> 0 (1/tau0)", lambda x: x > 0)
+    yield_ = _yield(yield_)
+    t_end = settle_time(rate, yield_) if t_end is None else t_end
+    t_end = _check("t_end", t_end, "> 0 (tau0)", lambda x: x > 0)
+    status, t, q = _run("rate", _rest(), (rate, math.inf, yield_, t_end),
+                        ("step", math.inf, 0.0, rate, math.inf, yield_, t_end), t_end)  # fmt: skip
+    sigma = q[:, 4]
+    k = int(np.argmax(sigma)) if sigma.size else 0
+    attrs = {"protocol": "startup", "rate": rate, "yield": yield_, "status": STATUS[status],
+             "overshoot_stress": float(sigma[k]) if sigma.size else None,
+             "overshoot_strain": float(rate * t[k]) if sigma.size else None,
+             "steady_stress": float(sigma[-1]) if sigma.size else None,
+             "closed_form_stress": steady_stress(rate, yield_)}  # fmt: skip
+    ds = _series("startup", t, q, attrs, {"strain": (rate * t, "shear strain gamma", "1")})
+    return _si(ds, material)
+
+
+def flow_curve(rates, yield_: float, material=None):
+    """Steady shear stress and N1 against the rate (integrated to steady), beside the
+    closed form of (*3) (:func:`steady_stress`)."""
+    import xarray as xr
+
+    from natmetric.studies.dataset import attr_value, provenance
+
+    yield_ = _yield(yield_)
+    rates = [_check("rate", r, "> 0 (1/tau0)", lambda x: x > 0) for r in rates]
+    if not rates:
+        raise NatmetricInputError("rates: give one or more shear rates", ("rates",))
+    sig, n1, closed, steady = [], [], [], []
+    for rate in rates:
+        ds = startup(rate, yield_)
+        tail = ds["sigma"].values[-int(10 / SAMPLE) :]
+        sig.append(float(tail[-1]))
+        n1.append(float(ds["n1"].values[-1]))
+        closed.append(steady_stress(rate, yield_))
+        steady.append(bool(np.ptp(tail) <= 1e-6 * max(abs(tail[-1]), 1e-12)))
+    coords = {"shear_rate": (("shear_rate",), np.array(rates),
+                             {"long_name": "shear rate", "units": "1/tau0"})}  # fmt: skip
+    data = {
+        "sigma": (("shear_rate",), np.array(sig),
+                  {"long_name": "steady shear stress sigma_xz/S", "units": "S"}),
+        "sigma_closed_form": (("shear_rate",), np.array(closed),
+                              {"long_name": "closed form of steady shear, (*3)", "units": "S"}),
+        "n1": (("shear_rate",), np.array(n1),
+               {"long_name": "steady N1/S", "units": "S"}),
+        "steady": (("shear_rate",), np.array(steady, dtype=np.int8),
+                   {"long_name": "steady over the last 10 tau0 (1) or not (0)", "units": "1"}),
+    }  # fmt: skip
+    meta = provenance("rheo flow-curve", {}) | {"protocol": "flow-curve", "yield": yield_,
+                                              "yield_stress": yield_stress(yield_)}  # fmt: skip
+    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    if material is not None:
+        ds = ds.assign_coords(shear_rate_per_s=("shear_rate", np.array(rates) / material.tau0))
+        ds["shear_rate_per_s"].attrs = {"long_name": "shear rate", "units": "1/s"}
+        ds = _si(ds, material, ("sigma", "sigma_closed_form", "n1"))
+    return ds
+
+
+def creep(stress: float, yield_: float, t_end: float = 200.0, material=None):
+    """The strain under a shear stress imposed at t = 0 (the elastic step gamma = s, then
+    flow where the stress is above yield)."""
+    stress = _check("stress", stress, "in [0, 1) (sigma_xz/S)", lambda x: 0 <= x < 1)
+    yield_ = _yield(yield_)
+    t_end = _check("t_end", t_end, "> 0 (tau0)", lambda x: x > 0)
+    k = kernel("stress")
+    q0 = np.array([1.0 + stress**2, 1.0, 1.0, 0.0, 0.0])  # b = F F^T after the step
+    status, t, q = _run("stress", q0, (stress, yield_, t_end),
+                        ("step", math.inf, 0.0, stress, yield_, t_end), t_end)  # fmt: skip
+    obs = k.observables_numpy(*q.T, 1.0, stress, yield_, t_end)
+    rate = np.broadcast_to(np.asarray(obs["rate"], dtype=float), t.shape)
+    strain = stress + np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(t))])
+    full = np.column_stack([q[:, :4], np.full(t.shape, stress), q[:, 4]])
+    attrs = {"protocol": "creep", "stress": stress, "yield": yield_, "status": STATUS[status],
+             "final_strain": float(strain[-1]), "final_rate": float(rate[-1]),
+             "closed_form_rate": steady_state(stress, yield_)[0]}  # fmt: skip
+    ds = _series("creep", t, full, attrs, {"strain": (strain, "shear strain gamma", "1"),
+                                           "rate": (rate, "shear rate", "1/tau0")})  # fmt: skip
+    return _si(ds, material)
+
+
+def relaxation(rate: float, yield_: float, t_flow: float | None = None, t_after: float = 300.0,
+               material=None):  # fmt: skip
+    """Steady shear at ``rate`` until t_flow, then the rate set to 0: the stress relaxes to
+    a residual one, the memory of the flow (the slope's residual alpha in shear).
+
+    The closed form: with no rate, d_t b = nu (K 1 - b), so the deviator of b keeps its
+    shape and shrinks by one factor lam while tr b = 3 m; the relaxation ends at
+    Eps = 3 m - 3 = (sigma_Y/S)^2, and det(m 1 + lam D) = 1 gives lam (D the deviator at
+    cessation): the residual stress is lam D_xz (``closed_form_residual``)."""
+    rate = _check("rate", rate, "> 0 (1/tau0)", lambda x: x > 0)
+    yield_ = _yield(yield_)
+    t_flow = settle_time(rate, yield_) if t_flow is None else t_flow
+    t_flow = _check("t_flow", t_flow, "> 0 (tau0)", lambda x: x > 0)
+    t_after = _check("t_after", t_after, "> 0 (tau0)", lambda x: x > 0)
+    t_end = t_flow + t_after
+    status, t, q = _run("rate", _rest(), (rate, t_flow, yield_, t_end),
+                        ("step", t_flow, 0.0, rate, t_flow, yield_, t_end), t_end)  # fmt: skip
+    k_stop = int(np.argmin(np.abs(t - t_flow)))
+    residual = residual_closed_form(q[k_stop], yield_)
+    attrs = {"protocol": "relaxation", "rate": rate, "yield": yield_, "t_flow": t_flow,
+             "status": STATUS[status], "stress_at_cessation": float(q[k_stop, 4]),
+             "residual_stress": float(q[-1, 4]), "closed_form_residual": residual,
+             "residual_n1": float(q[-1, 0] - q[-1, 2])}  # fmt: skip
+    keep = t >= t_flow - 10.0
+    ds = _series("relaxation", t[keep] - t_flow, q[keep], attrs)
+    ds["time"].attrs["long_name"] = "time since the cessation of shear"
+    return _si(ds, material)
+
+
+def residual_closed_form(b: np.ndarray, yield_: float) -> float | None:
+    """The residual sigma_xz/S the relaxation from ``b`` (COMPONENTS order) ends at (see
+    :func:`relaxation`); None when b is already at rest below yield."""
+    B = np.array([[b[0], b[3], b[4]], [b[3], b[1], b[5]], [b[4], b[5], b[2]]])
+    if np.trace(B) - 3 <= yield_**2:
+        return None
+    D = B - np.trace(B) / 3 * np.eye(3)
+    m = 1 + yield_**2 / 3
+    # det(m 1 + lam D) = m^3 + m lam^2 (-I2) + lam^3 det D with tr D = 0
+    i2 = 0.5 * (np.trace(D) ** 2 - np.trace(D @ D))
+    roots = np.roots([np.linalg.det(D), m * i2, 0.0, m**3 - 1.0])
+    real = [r.real for r in roots if abs(r.imag) < 1e-9 and 0 < r.real <= 1 + 1e-12]
+    return float(min(real) * D[0, 2]) if real else None
+
+
+def step_strain(strain: float, yield_: float, t_end: float = 100.0, material=None):
+    """A strain step of ``strain`` at t = 0 (b = F F^T of the shear), then no rate: below
+    yield nothing relaxes (a solid); above, the stress relaxes to a residual."""
+    strain = _check("strain", strain, "finite", lambda x: True)
+    yield_ = _yield(yield_)
+    q0 = np.array([1.0 + strain**2, 1.0, 1.0, 0.0, strain, 0.0])
+    status, t, q = _run("rate", q0, (0.0, math.inf, yield_, t_end),
+                        ("step", math.inf, 0.0, 0.0, math.inf, yield_, t_end), t_end)  # fmt: skip
+    attrs = {"protocol": "step-strain", "strain": strain, "yield": yield_,
+             "status": STATUS[status], "initial_stress": float(q[0, 4]),
+             "final_stress": float(q[-1, 4]),
+             "closed_form_residual": residual_closed_form(q0, yield_)}  # fmt: skip
+    return _si(_series("step-strain", t, q, attrs), material)
+
+
+def oscillation(amplitude: float, omega: float, yield_: float, cycles: int = 12,
+                per_cycle: int = 400):  # fmt: skip
+    """gamma = amplitude sin(omega t) for ``cycles`` cycles; the last two cycles give the
+    first harmonic G' and G'' (in S), the third over the first harmonic I3/I1, and the
+    Lissajous-Bowditch curves.  Returns (numbers, Dataset of the last cycle)."""
+    amplitude = _check("amplitude", amplitude, "> 0", lambda x: x > 0)
+    omega = _check("omega", omega, "> 0 (1/tau0)", lambda x: x > 0)
+    yield_ = _yield(yield_)
+    period = 2 * math.pi / omega
+    per_cycle = max(per_cycle, math.ceil(period / 0.02))
+    dt = period / per_cycle
+    t_end = cycles * period
+    status, t, q = _run("oscillation", _rest(), (amplitude, omega, yield_, t_end),
+                        ("formula", math.inf, omega, amplitude, omega, yield_, t_end), t_end,
+                        dt=dt, every=1)  # fmt: skip
+    # the strain the kernel applies: its rate is taken at the middle of each step, so
+    # gamma_n = sum of amplitude omega cos(omega (k + 1/2) dt) dt, amplitude sin(omega t)
+    # times sinc(omega dt / 2); the moduli are the stress's harmonics over the strain's
+    rates = amplitude * omega * np.cos(omega * (np.arange(len(t) - 1) + 0.5) * dt)
+    applied = np.concatenate([[0.0], np.cumsum(rates * dt)])
+    last = slice(len(t) - 2 * per_cycle - 1, len(t) - 1)  # two whole cycles
+    tt, sig, gam = t[last], q[last, 4], applied[last]
+    phase = omega * tt
+    c1 = 2 / len(tt) * np.sum(sig * np.exp(-1j * phase))
+    c3 = 2 / len(tt) * np.sum(sig * np.exp(-3j * phase))
+    s1 = 2 / len(tt) * np.sum(gam * np.exp(-1j * phase))  # = -i amplitude sinc(...)
+    modulus = c1 / s1
+    g1, g2 = float(modulus.real), float(modulus.imag)
+    numbers = {"amplitude": amplitude, "omega": omega, "yield": yield_, "status": STATUS[status],
+               "G_storage": g1, "G_loss": g2, "I3_I1": float(abs(c3) / abs(c1)),
+               "stress_amplitude": float(np.abs(sig).max())}  # fmt: skip
+    cyc = slice(len(t) - per_cycle - 1, len(t))
+    extra = {"strain": (applied[cyc], "shear strain gamma", "1"),
+             "strain_rate": (amplitude * omega * np.cos(omega * t[cyc]), "shear rate",
+                             "1/tau0")}  # fmt: skip
+    return numbers, _series("oscillation", t[cyc], q[cyc], numbers, extra)
+
+
+def laos(amplitudes, omega: float, yield_: float, material=None):
+    """An amplitude sweep at ``omega``: G', G'' of the first harmonic and I3/I1 against the
+    strain amplitude, the crossover G' = G'' (log-interpolated) and the stress amplitude
+    there (``crossover_stress``, in S), beside the amplitude at which the elastic stress
+    reaches yield (:func:`yield_stress`)."""
+    import xarray as xr
+
+    from natmetric.studies.dataset import attr_value, provenance
+
+    yield_ = _yield(yield_)
+    amps = [_check("amplitude", a, "> 0", lambda x: x > 0) for a in amplitudes]
+    rows = [oscillation(a, omega, yield_)[0] for a in amps]
+    g1 = np.array([r["G_storage"] for r in rows])
+    g2 = np.array([r["G_loss"] for r in rows])
+    i3 = np.array([r["I3_I1"] for r in rows])
+    cross = None
+    d = g1 - g2
+    for k in range(len(amps) - 1):
+        if d[k] > 0 >= d[k + 1]:
+            la, lb = math.log(amps[k]), math.log(amps[k + 1])
+            cross = math.exp(la + (lb - la) * d[k] / (d[k] - d[k + 1]))
+            break
+    # the stress amplitude at the crossover: where the flow point puts the yield stress
+    cross_stress = oscillation(cross, omega, yield_)[0]["stress_amplitude"] if cross else None
+    axis = ("strain_amplitude",)
+    data = {
+        "G_storage": (axis, g1, {"long_name": "storage modulus G' (first harmonic)", "units": "S"}),
+        "G_loss": (axis, g2, {"long_name": "loss modulus G'' (first harmonic)", "units": "S"}),
+        "I3_I1": (axis, i3, {"long_name": "third over first harmonic of the stress",
+                             "units": "1"}),
+    }  # fmt: skip
+    amp_info = {"long_name": "strain amplitude gamma_0", "units": "1"}
+    coords = {"strain_amplitude": (axis, np.array(amps), amp_info)}
+    meta = provenance("rheo laos", {}) | {"protocol": "laos", "omega": omega, "yield": yield_,
+                                        "crossover_amplitude": cross,
+                                        "crossover_stress": cross_stress,
+                                        "yield_amplitude": yield_stress(yield_)}  # fmt: skip
+    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    return _si(ds, material, ("G_storage", "G_loss"))
+
+
+def saos(omegas, yield_: float, amplitude: float | None = None, material=None):
+    """A frequency sweep at a small amplitude (a tenth of the yield amplitude; 1e-3 for a
+    fluid): G' and G'' against omega."""
+    import xarray as xr
+
+    from natmetric.studies.dataset import attr_value, provenance
+
+    yield_ = _yield(yield_)
+    amplitude = amplitude or (0.1 * yield_stress(yield_) if yield_ > 0 else 1e-3)
+    rows = [oscillation(amplitude, w, yield_)[0] for w in omegas]
+    axis = ("omega",)
+    data = {
+        "G_storage": (axis, [r["G_storage"] for r in rows],
+                      {"long_name": "storage modulus G'", "units": "S"}),
+        "G_loss": (axis, [r["G_loss"] for r in rows],
+                   {"long_name": "loss modulus G''", "units": "S"}),
+    }  # fmt: skip
+    coords = {"omega": (axis, np.asarray(omegas, dtype=float),
+                        {"long_name": "angular frequency", "units": "1/tau0"})}  # fmt: skip
+    meta = provenance("rheo saos", {}) | {"protocol": "saos", "amplitude": amplitude,
+                                        "yield": yield_}  # fmt: skip
+    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    return _si(ds, material, ("G_storage", "G_loss"))
+
+
+def ok(status: int) -> bool:
+    return status == OK
