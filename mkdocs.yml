@@ -14,6 +14,10 @@ markdown_extensions:
   - toc:
       permalink: true
   - pymdownx.superfences
+  # the home page and the glossary include their sections of the README (one source)
+  - pymdownx.snippets:
+      base_path: [!relative $config_dir]
+      check_paths: true
   - pymdownx.highlight
 plugins:
   - search

@@ -20,12 +20,12 @@ rng = np.random.default_rng(7)
 
 flow = Data("flow-curve", "flow", {"shear_rate": np.logspace(0, 4, 12)})
 flow.columns["stress"] = predict_data(PASTE, flow)["stress"] * (1 + 0.01 * rng.standard_normal(12))
-write_data(HERE / "flow.csv", "flow-curve", flow.columns)
+write_data(HERE / "flow.csv", flow.columns)
 
 sweep = Data("oscillation", "sweep", {"strain_amplitude": np.logspace(-1.5, 0.7, 12),
                                       "angular_frequency": np.full(12, 10.0)})  # fmt: skip
 model = predict_data(PASTE, sweep)
 sweep.columns["G'"] = model["G'"] * (1 + 0.01 * rng.standard_normal(12))
 sweep.columns["G''"] = model["G''"] * (1 + 0.01 * rng.standard_normal(12))
-write_data(HERE / "sweep.csv", "oscillation", sweep.columns)
+write_data(HERE / "sweep.csv", sweep.columns)
 print(f"wrote {HERE / 'flow.csv'} and {HERE / 'sweep.csv'}")

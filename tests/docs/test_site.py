@@ -31,6 +31,7 @@ def test_a_broken_link_fails_the_strict_build(tmp_path):
     shutil.copytree(ROOT / "docs", copy / "docs")
     shutil.copytree(ROOT / "src", copy / "src", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy(ROOT / "mkdocs.yml", copy / "mkdocs.yml")
+    shutil.copy(ROOT / "README.md", copy / "README.md")  # the snippets the home page takes
     page = copy / "docs/guide/results.md"
     page.write_text(page.read_text() + "\nSee [the missing page](missing.md).\n")
     done = _build(copy, tmp_path / "site")

@@ -257,6 +257,7 @@ def build_parser() -> argparse.ArgumentParser:
         if entry.commands:
             resolve(entry.commands)(sub)
     for command in sub.choices.values():  # -q / -v on every command
+        command.set_defaults(command_parser=command)  # errors are said in its flags
         quiet = command.add_mutually_exclusive_group()
         quiet.add_argument(
             "-q",
@@ -308,8 +309,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return args.func(args)
     except NatmetricInputError as exc:  # bad input: exit 2, one line, nothing written
-        sub = parser._subparsers._group_actions[0].choices[args.command]  # type: ignore[union-attr]
-        text = in_flags(exc, sub, getattr(args, "flag_aliases", None))
+        text = in_flags(exc, args.command_parser, getattr(args, "flag_aliases", None))
         print(f"natmetric {args.command}: error: {text}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # Ctrl-C: exit 130, no traceback

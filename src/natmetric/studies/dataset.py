@@ -18,7 +18,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import numpy as np
@@ -129,18 +129,36 @@ def series_dataset(
                       attrs={k: attr_value(v) for k, v in (attrs or {}).items()})  # fmt: skip
 
 
-def check_output(path: str | Path, suffixes: tuple[str, ...], what: str) -> Path:
-    """An output path checked before anything runs: its folder exists, it is not a folder
-    and it ends in one of ``suffixes``."""
+def check_output(
+    path: str | Path,
+    suffixes: tuple[str, ...],
+    what: str,
+    sources: Iterable[Path] = (),
+    parameter: str = "",
+) -> Path:
+    """An output file checked before anything runs, or an error saying why: it ends in one
+    of ``suffixes`` (any, if empty), its folder exists and is writable, it is not a folder
+    and not one of the inputs (``sources``); ``what`` names it in the message,
+    ``parameter`` in the error's parameters."""
     path = Path(path)
-    if path.suffix.lower() not in suffixes:
-        raise NatmetricInputError(
-            f"{what} {path}: the file name must end in {' or '.join(suffixes)}"
-        )
+    names = (parameter,) if parameter else ()
+
+    def refuse(message: str):
+        raise NatmetricInputError(f"{what} {path}{message}", names)
+
+    parent = path.parent
+    if suffixes and path.suffix.lower() not in suffixes:
+        refuse(f": the file name must end in {' or '.join(suffixes)}")
+    if not parent.exists():
+        refuse(f": the folder {parent} does not exist")
+    if not parent.is_dir():
+        refuse(f": {parent} is not a folder")
     if path.is_dir():
-        raise NatmetricInputError(f"{what} {path} is a folder; give a file name")
-    if not path.parent.is_dir():
-        raise NatmetricInputError(f"{what} {path}: the folder {path.parent} does not exist")
+        refuse(" is a folder; give a file name")
+    if any(path.resolve() == Path(src).resolve() for src in sources):
+        refuse(" is also the input; give another file")
+    if not os.access(parent, os.W_OK):
+        refuse(f": the folder {parent} is not writable")
     return path
 
 

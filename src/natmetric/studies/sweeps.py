@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from natmetric.studies.dataset import write_metadata
+from natmetric.studies.dataset import check_output, write_metadata
 from natmetric.studies.executors import check_jobs, connect, run_dask, run_local, signals_raise
 from natmetric.studies.store import ERROR, SweepStore, store_path, write_csv_atomic
 
@@ -152,21 +152,6 @@ def read_rows(path: Path, kinds: dict[str, frozenset]) -> list[dict]:
 
 
 def checked_output(out: Path, sources: Iterable[Path] = ()) -> Path:
-    """``out`` if a CSV can be written there, else an error saying why, before anything
-    runs: its folder must exist, it must not be a folder, nor one of the inputs."""
-    from natmetric.errors import NatmetricInputError
-
-    out = Path(out)
-    parent = out.parent
-    if not parent.exists():
-        raise NatmetricInputError(f"out {out}: the folder {parent} does not exist", ("out",))
-    if not parent.is_dir():
-        raise NatmetricInputError(f"out {out}: {parent} is not a folder", ("out",))
-    if out.is_dir():
-        raise NatmetricInputError(f"out {out} is a folder; give a file name", ("out",))
-    for src in sources:
-        if out.resolve() == Path(src).resolve():
-            raise NatmetricInputError(f"out {out} is also the input; give another file", ("out",))
-    if not os.access(parent, os.W_OK):
-        raise NatmetricInputError(f"out {out}: the folder {parent} is not writable", ("out",))
-    return out
+    """``out`` if a sweep's CSV can be written there, else an error saying why, before
+    anything runs (natmetric.studies.dataset.check_output)."""
+    return check_output(out, (), "out", sources, parameter="out")

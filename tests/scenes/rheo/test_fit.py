@@ -23,8 +23,8 @@ def _synthetic(tmp_path, noise=0.01, seed=1):
     model = predict_data(TRUE, osc)
     osc.columns["G'"] = model["G'"] * (1 + noise * rng.standard_normal(12))
     osc.columns["G''"] = model["G''"] * (1 + noise * rng.standard_normal(12))
-    write_data(tmp_path / "flow.csv", "flow-curve", fc.columns)
-    write_data(tmp_path / "sweep.csv", "oscillation", osc.columns)
+    write_data(tmp_path / "flow.csv", fc.columns)
+    write_data(tmp_path / "sweep.csv", osc.columns)
     return tmp_path / "flow.csv", tmp_path / "sweep.csv"
 
 

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import signal
-import sys
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
@@ -53,11 +51,10 @@ def cmd_crack(args: argparse.Namespace) -> int:
 
 def cmd_crack_map(args: argparse.Namespace) -> int:
     from natmetric.scenes.drying.study import map_cases, read_map, run_map, scaling
+    from natmetric.scenes.slope.cli import sweep_command
     from natmetric.scenes.slope.sweep import check_scheduler
-    from natmetric.studies.executors import Interrupted
     from natmetric.studies.progress import progress_bar
-    from natmetric.studies.store import store_path
-    from natmetric.studies.sweeps import SweepError, checked_output
+    from natmetric.studies.sweeps import checked_output
 
     out = checked_output(Path(args.out))
     if args.plot:
@@ -66,16 +63,11 @@ def cmd_crack_map(args: argparse.Namespace) -> int:
         check_scheduler(args.scheduler)
     cases = map_cases(args.strength, args.dry_rate, history=args.history, h=args.h,
                      omega=args.omega, quick=args.quick)  # fmt: skip
-    try:
-        done = run_map(cases, out, jobs=args.jobs, resume=args.resume, scheduler=args.scheduler,
-                       progress=None if args.quiet else progress_bar())  # fmt: skip
-    except (KeyboardInterrupt, Interrupted) as exc:
-        print(f"natmetric crack-map: interrupted; every finished case is in {store_path(out)} "
-              f"and {out}: rerun with --resume to do the rest", file=sys.stderr)  # fmt: skip
-        return 143 if getattr(exc, "signum", None) == signal.SIGTERM else 130
-    except SweepError as exc:
-        print(f"natmetric crack-map: error: {exc}", file=sys.stderr)
-        return 1
+    done, code = sweep_command("crack-map", out, lambda: run_map(
+        cases, out, jobs=args.jobs, resume=args.resume, scheduler=args.scheduler,
+        progress=None if args.quiet else progress_bar()))  # fmt: skip
+    if code is not None:
+        return code
     rows = read_map(out)
     if args.plot:
         from natmetric.scenes.drying.figures import crack_map
@@ -84,7 +76,6 @@ def cmd_crack_map(args: argparse.Namespace) -> int:
     counts: dict[str, int] = {}
     for r in rows:
         counts[r["regime"] or r["status"]] = counts.get(r["regime"] or r["status"], 0) + 1
-    print(f"{done.written} case(s) written to {out} ({done.already} already there)")
     print("regimes: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
     for key, what in (("anisotropy_before_drying", "before drying"),
                       ("anisotropy_onset", "at the onset")):  # fmt: skip

@@ -273,22 +273,15 @@ def dry(b: np.ndarray, zeta: np.ndarray, case: DryingCase) -> DryingResult:
     hit = np.nonzero(top >= case.strength)[0]
     base = dict(drying=case, anisotropy_before_drying=aniso0, tension_before_drying=tension0,
                 zeta=np.asarray(zeta, dtype=float))  # fmt: skip
-    if status != OK and not hit.size:
+    if not hit.size:  # no crack: the run failed, or the tension never reached the strength
+        margin = 0.0 if status != OK else 1e-12
         return DryingResult(status=STATUS[status], regime="no-cracks", crack_normal=None,
                             tension_ratio=None, sigma_xx_onset=None, sigma_yy_onset=None,
                             sigma_xy_onset=None, t_onset=None, shrinkage_onset=None,
                             thickness_onset=None, zeta_onset=None, anisotropy_onset=None,
-                            yielded_while_drying=bool((eps > eps_y).any()), times=times,
+                            yielded_while_drying=bool((eps > eps_y + margin).any()),
                             anisotropy_end=float(spread[-1]) if spread.size else None,
-                            history=hist, **base)  # fmt: skip
-    if not hit.size:
-        return DryingResult(status="ok", regime="no-cracks", crack_normal=None,
-                            tension_ratio=None, sigma_xx_onset=None, sigma_yy_onset=None,
-                            sigma_xy_onset=None, t_onset=None, shrinkage_onset=None,
-                            thickness_onset=None, zeta_onset=None, anisotropy_onset=None,
-                            yielded_while_drying=bool((eps > eps_y + 1e-12).any()),
-                            anisotropy_end=float(spread[-1]), times=times, history=hist,
-                            **base)  # fmt: skip
+                            times=times, history=hist, **base)  # fmt: skip
     i = int(hit[0])
     if i == 0:
         w, t_on = 0.0, 0.0  # already past the strength at rest

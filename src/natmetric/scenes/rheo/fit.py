@@ -190,25 +190,29 @@ class FitResult:
         }
 
 
+def _column(sets: list[Data], kind: str, name: str) -> np.ndarray:
+    """One column of every data set of ``kind``, end to end (empty if there is none)."""
+    return np.concatenate([d.columns[name] for d in sets if d.kind == kind] or [np.array([])])
+
+
+def _width(d: Data) -> int:
+    """The residuals of a data set: one per point of a flow curve, two of an oscillation."""
+    return d.size * (1 if d.kind == "flow-curve" else 2)
+
+
 def _initial(sets: list[Data]) -> np.ndarray:
     """A starting point from the data: sigma_Y from the lowest-rate stress, eta_p from the
     flow curve's slope, S from the largest G' (or ten times the largest stress)."""
-    stress = np.concatenate([d.columns["stress"] for d in sets if d.kind == "flow-curve"] or
-                            [np.array([])])  # fmt: skip
-    rates = np.concatenate([d.columns["shear_rate"] for d in sets if d.kind == "flow-curve"] or
-                           [np.array([])])  # fmt: skip
-    g1 = np.concatenate([d.columns["G'"] for d in sets if d.kind == "oscillation"] or
-                        [np.array([])])  # fmt: skip
+    stress = _column(sets, "flow-curve", "stress")
+    rates = _column(sets, "flow-curve", "shear_rate")
+    g1 = _column(sets, "oscillation", "G'")
     S = float(g1.max()) if g1.size else (10 * float(stress.max()) if stress.size else 1e3)
     if stress.size >= 2:
-        order = np.argsort(rates)
-        sy = 0.8 * float(stress[order[0]])
+        sy = 0.8 * float(stress[np.argmin(rates)])
         eta = max(float(np.polyfit(rates, stress, 1)[0]), 1e-9 * S)
     else:
-        g2 = np.concatenate([d.columns["G''"] for d in sets if d.kind == "oscillation"])
-        sy, eta = 0.3 * S, S / max(float(np.median(np.concatenate(
-            [d.columns["angular_frequency"] for d in sets]))), 1e-9)  # fmt: skip
-        sy = min(sy, 0.9 * S) if g2.size else sy
+        omega = float(np.median(_column(sets, "oscillation", "angular_frequency")))
+        sy, eta = 0.3 * S, S / max(omega, 1e-9)
     sy = min(max(sy, 1e-6 * S), 0.9 * S)
     return np.log([S, sy, eta])
 
@@ -234,7 +238,6 @@ def fit(sets: list[Data], bounds: dict[str, tuple[float, float]] | None = None,
     hi = np.log([(bounds or {}).get(p, (1e-3, 1e12))[1] for p in PARAMETERS])
     x0 = np.log([start[p] for p in PARAMETERS]) if start else _initial(sets)
     x0 = np.clip(x0, lo + 1e-9, hi - 1e-9)
-    sizes = [d.size for d in sets]
 
     def material_of(x) -> Material:
         S, sy, eta = np.exp(x)
@@ -243,11 +246,8 @@ def fit(sets: list[Data], bounds: dict[str, tuple[float, float]] | None = None,
     def residual(x):
         try:
             return np.concatenate(_residuals(material_of(x), sets))
-        except NatmetricInputError:
-            return np.full(sum(len(_residuals_shape(d)) for d in sets), 1e3)
-
-    def _residuals_shape(d):
-        return np.zeros(d.size * (1 if d.kind == "flow-curve" else 2))
+        except NatmetricInputError:  # outside the model's range: far from any data
+            return np.full(sum(_width(d) for d in sets), 1e3)
 
     sol = least_squares(residual, x0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4,
                         xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=400)  # fmt: skip
@@ -281,8 +281,8 @@ def fit(sets: list[Data], bounds: dict[str, tuple[float, float]] | None = None,
              if np.isfinite(cov[i, j]) and cov[i, i] * cov[j, j] > 0 else None
              for j in range(3)] for i in range(3)]  # fmt: skip
     per_set, k = {}, 0
-    for d, n in zip(sets, sizes, strict=True):
-        width = n * (1 if d.kind == "flow-curve" else 2)
+    for d in sets:
+        width = _width(d)
         per_set[d.source] = float(np.sqrt(np.mean(r[k : k + width] ** 2)))
         k += width
     return FitResult(
@@ -304,7 +304,7 @@ def fit(sets: list[Data], bounds: dict[str, tuple[float, float]] | None = None,
     )
 
 
-def write_data(path: Path, kind: str, columns: dict[str, np.ndarray]) -> None:
+def write_data(path: Path, columns: dict[str, np.ndarray]) -> None:
     """Write a data set as the CSV :func:`read_data` reads (SI units)."""
     heads = {"shear_rate": "shear_rate [1/s]", "stress": "stress [Pa]",
              "strain_amplitude": "strain_amplitude [-]", "G'": "G' [Pa]", "G''": "G'' [Pa]",

@@ -29,7 +29,7 @@ from functools import cache
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.numerics.problem import OK, STATUS, OdeProblem
+from natmetric.numerics.problem import STATUS, OdeProblem
 
 DT = 0.005  # tau0, RK4
 SAMPLE = 0.05  # tau0 between samples of the time series
@@ -117,12 +117,19 @@ def _rest() -> np.ndarray:
     return np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
 
 
-def _series(protocol: str, times, samples, attrs: dict, extra: dict | None = None):
-    """A protocol's Dataset on ``time``: sigma, N1, N2 (and ``extra`` variables)."""
+def _dataset(protocol: str, data: dict, coords: dict, attrs: dict):
+    """A protocol's Dataset: ``data`` and ``coords`` as xarray takes them, the provenance
+    and ``attrs`` as attributes NetCDF can store."""
     import xarray as xr
 
     from natmetric.studies.dataset import attr_value, provenance
 
+    meta = provenance(f"rheo {protocol}", {}) | attrs
+    return xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+
+
+def _series(protocol: str, times, samples, attrs: dict, extra: dict | None = None):
+    """A protocol's Dataset on ``time``: sigma, N1, N2 (and ``extra`` variables)."""
     b = {c: samples[:, i] for i, c in enumerate(COMPONENTS) if i < samples.shape[1]}
     data = {
         "sigma": (("time",), b["bxz"], {"long_name": "shear stress sigma_xz/S", "units": "S"}),
@@ -136,8 +143,7 @@ def _series(protocol: str, times, samples, attrs: dict, extra: dict | None = Non
                       {"long_name": long_name, "units": units})  # fmt: skip
     coords = {"time": (("time",), np.asarray(times, dtype=float),
                        {"long_name": "time t", "units": "tau0"})}  # fmt: skip
-    meta = provenance(f"rheo {protocol}", {}) | attrs
-    return xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    return _dataset(protocol, data, coords, attrs)
 
 
 def _si(ds, material: Material | None, stress_vars=("sigma", "n1", "n2")):
@@ -234,10 +240,6 @@ def startup(rate: float, yield_: float, t_end: float | None = None, material=Non
 def flow_curve(rates, yield_: float, material=None):
     """Steady shear stress and N1 against the rate (integrated to steady), beside the
     closed form of (*3) (:func:`steady_stress`)."""
-    import xarray as xr
-
-    from natmetric.studies.dataset import attr_value, provenance
-
     yield_ = _yield(yield_)
     rates = [_check("rate", r, "> 0 (1/tau0)", lambda x: x > 0) for r in rates]
     if not rates:
@@ -262,9 +264,8 @@ def flow_curve(rates, yield_: float, material=None):
         "steady": (("shear_rate",), np.array(steady, dtype=np.int8),
                    {"long_name": "steady over the last 10 tau0 (1) or not (0)", "units": "1"}),
     }  # fmt: skip
-    meta = provenance("rheo flow-curve", {}) | {"protocol": "flow-curve", "yield": yield_,
-                                              "yield_stress": yield_stress(yield_)}  # fmt: skip
-    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    ds = _dataset("flow-curve", data, coords, {"protocol": "flow-curve", "yield": yield_,
+                                               "yield_stress": yield_stress(yield_)})  # fmt: skip
     if material is not None:
         ds = ds.assign_coords(shear_rate_per_s=("shear_rate", np.array(rates) / material.tau0))
         ds["shear_rate_per_s"].attrs = {"long_name": "shear rate", "units": "1/s"}
@@ -396,10 +397,6 @@ def laos(amplitudes, omega: float, yield_: float, material=None):
     strain amplitude, the crossover G' = G'' (log-interpolated) and the stress amplitude
     there (``crossover_stress``, in S), beside the amplitude at which the elastic stress
     reaches yield (:func:`yield_stress`)."""
-    import xarray as xr
-
-    from natmetric.studies.dataset import attr_value, provenance
-
     yield_ = _yield(yield_)
     amps = [_check("amplitude", a, "> 0", lambda x: x > 0) for a in amplitudes]
     rows = [oscillation(a, omega, yield_)[0] for a in amps]
@@ -424,21 +421,16 @@ def laos(amplitudes, omega: float, yield_: float, material=None):
     }  # fmt: skip
     amp_info = {"long_name": "strain amplitude gamma_0", "units": "1"}
     coords = {"strain_amplitude": (axis, np.array(amps), amp_info)}
-    meta = provenance("rheo laos", {}) | {"protocol": "laos", "omega": omega, "yield": yield_,
-                                        "crossover_amplitude": cross,
-                                        "crossover_stress": cross_stress,
-                                        "yield_amplitude": yield_stress(yield_)}  # fmt: skip
-    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    ds = _dataset("laos", data, coords, {"protocol": "laos", "omega": omega, "yield": yield_,
+                                         "crossover_amplitude": cross,
+                                         "crossover_stress": cross_stress,
+                                         "yield_amplitude": yield_stress(yield_)})  # fmt: skip
     return _si(ds, material, ("G_storage", "G_loss"))
 
 
 def saos(omegas, yield_: float, amplitude: float | None = None, material=None):
     """A frequency sweep at a small amplitude (a tenth of the yield amplitude; 1e-3 for a
     fluid): G' and G'' against omega."""
-    import xarray as xr
-
-    from natmetric.studies.dataset import attr_value, provenance
-
     yield_ = _yield(yield_)
     amplitude = amplitude or (0.1 * yield_stress(yield_) if yield_ > 0 else 1e-3)
     rows = [oscillation(amplitude, w, yield_)[0] for w in omegas]
@@ -451,11 +443,6 @@ def saos(omegas, yield_: float, amplitude: float | None = None, material=None):
     }  # fmt: skip
     coords = {"omega": (axis, np.asarray(omegas, dtype=float),
                         {"long_name": "angular frequency", "units": "1/tau0"})}  # fmt: skip
-    meta = provenance("rheo saos", {}) | {"protocol": "saos", "amplitude": amplitude,
-                                        "yield": yield_}  # fmt: skip
-    ds = xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    ds = _dataset("saos", data, coords, {"protocol": "saos", "amplitude": amplitude,
+                                         "yield": yield_})  # fmt: skip
     return _si(ds, material, ("G_storage", "G_loss"))
-
-
-def ok(status: int) -> bool:
-    return status == OK

@@ -29,6 +29,7 @@ from __future__ import annotations
 import math
 import os
 import time
+from functools import cache
 
 import numpy as np
 
@@ -103,6 +104,18 @@ def _error(q: np.ndarray, ref: np.ndarray) -> float:
     return max(float(np.abs(q[f] - ref[f]).max() / np.abs(ref[f]).max()) for f in range(3))
 
 
+@cache
+def _matched_reference(cells: int, t_end: float, ref_cells: int):
+    """(the kernel's case, its steps, the ``ref_cells`` reference at t_end, the kernel's
+    error against it): what every matched-accuracy peer is compared with, computed once."""
+    col = column()
+    kcase, _, k_steps = _grid(cells, t_end)
+    ref = integrate_column(_grid(ref_cells, t_end)[0], col, energy=False).snapshots[-1]
+    k_err = _error(integrate_column(kcase, col, energy=False).snapshots[-1],
+                   ref[:, :: ref_cells // cells])  # fmt: skip
+    return kcase, k_steps, ref, k_err
+
+
 def matched_mol(
     cells: int = 100,
     t_end: float = 20.0,
@@ -113,11 +126,7 @@ def matched_mol(
     """The method of lines at the kernel's accuracy (all fields at t_end against a
     ``ref_cells`` run of the kernel, at the coarse nodes)."""
     col = column()
-    kcase, _, k_steps = _grid(cells, t_end)
-    ref_case, _, _ = _grid(ref_cells, t_end)
-    ref = integrate_column(ref_case, col, energy=False).snapshots[-1]
-    run = integrate_column(kcase, col, energy=False)
-    k_err = _error(run.snapshots[-1], ref[:, :: ref_cells // cells])
+    kcase, k_steps, ref, k_err = _matched_reference(cells, t_end, ref_cells)
     k_wall = _best(lambda: integrate_column(kcase, col, energy=False), 3)
     tried = []
     for n in mol_cells:
@@ -195,11 +204,7 @@ def pyclaw_speed(
     _, steps = pyclaw_integrate(cells, case.h, t_end, physics)
     speed = cells * steps / (time.perf_counter() - t0)
     k_cells, ref_cells, t_m = matched
-    col = column()
-    ref = integrate_column(_grid(ref_cells, t_m)[0], col, energy=False).snapshots[-1]
-    kcase, _, _ = _grid(k_cells, t_m)
-    k_err = _error(integrate_column(kcase, col, energy=False).snapshots[-1],
-                   ref[:, :: ref_cells // k_cells])  # fmt: skip
+    kcase, _, ref, k_err = _matched_reference(k_cells, t_m, ref_cells)
     nodes = np.linspace(0.0, kcase.h, ref_cells + 1)
     runs = []
     for n in tried:

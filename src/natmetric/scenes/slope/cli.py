@@ -162,17 +162,34 @@ def fmt(v) -> str:
     return "null" if v is None else f"{v:.6g}"
 
 
-def cmd_sweep(args: argparse.Namespace) -> int:
-    from natmetric.scenes.slope.sweep import (
-        SweepError,
-        check_output,
-        check_scheduler,
-        load_cases,
-        run_sweep,
-    )
+def sweep_command(command: str, out: Path, start):
+    """Run a sweep for ``natmetric COMMAND``: ``start()`` runs it and returns its outcome.
+    Returns (outcome, None), having said how many cases were written, or (None, the exit
+    code) when it was stopped (130 Ctrl-C, 143 SIGTERM: the finished cases are kept) or
+    could not run (1)."""
     from natmetric.studies.executors import Interrupted
-    from natmetric.studies.progress import progress_bar
     from natmetric.studies.store import store_path
+    from natmetric.studies.sweeps import SweepError
+
+    try:
+        done = start()
+    except (KeyboardInterrupt, Interrupted) as exc:
+        print(
+            f"natmetric {command}: interrupted; every finished case is in {store_path(out)} "
+            f"and {out}: rerun with --resume to do the rest",
+            file=sys.stderr,
+        )
+        return None, 143 if getattr(exc, "signum", None) == signal.SIGTERM else 130
+    except SweepError as exc:
+        print(f"natmetric {command}: error: {exc}", file=sys.stderr)
+        return None, 1
+    print(f"{done.written} case(s) written to {out} ({done.already} already there)")
+    return done, None
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from natmetric.scenes.slope.sweep import check_output, check_scheduler, load_cases, run_sweep
+    from natmetric.studies.progress import progress_bar
 
     if (args.source is None) == (args.preset is None):
         raise NatmetricInputError("give a source file or --preset NAME (one of them)")
@@ -189,28 +206,18 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         check_file(args.parquet, (".parquet",), "--parquet")
     # validates every case before anything runs
     cases = load_cases(args.source or args.preset, accuracy=args.accuracy)
-    try:
-        done = run_sweep(
-            cases,
-            out,
-            jobs=args.jobs,
-            resume=args.resume,
-            progress=None if args.quiet else progress_bar(),
-            scheduler=args.scheduler,
-            settle=not args.full_runs,
-            sources=sources,
-        )
-    except (KeyboardInterrupt, Interrupted) as exc:
-        print(
-            f"natmetric sweep: interrupted; every finished case is in {store_path(out)} "
-            f"and {out}: rerun with --resume to do the rest",
-            file=sys.stderr,
-        )
-        return 143 if getattr(exc, "signum", None) == signal.SIGTERM else 130
-    except SweepError as exc:
-        print(f"natmetric sweep: error: {exc}", file=sys.stderr)
-        return 1
-    print(f"{done.written} case(s) written to {out} ({done.already} already there)")
+    done, code = sweep_command("sweep", out, lambda: run_sweep(
+        cases,
+        out,
+        jobs=args.jobs,
+        resume=args.resume,
+        progress=None if args.quiet else progress_bar(),
+        scheduler=args.scheduler,
+        settle=not args.full_runs,
+        sources=sources,
+    ))  # fmt: skip
+    if code is not None:
+        return code
     if args.parquet:
         from natmetric.scenes.slope.sweep import load_results, to_parquet
 
