@@ -38,23 +38,24 @@ def test_the_state_at_t_end_when_nothing_is_asked():
 def test_the_dataset_has_time_zeta_fields_histories_units_and_provenance(result):
     ds = result.to_dataset()
     assert dict(ds["alpha"].sizes) == {"time": 13, "zeta": CASE.cells + 1}
-    for name, units in (
-        ("alpha", "1"),
+    for name, scale in (
+        ("alpha", None),
         ("sigma", "S"),
         ("U", "l0/tau0"),
         ("zeta", "l0"),
         ("time", "tau0"),
-        ("alpha_wall", "1"),
+        ("alpha_wall", None),
         ("U_surface", "l0/tau0"),
     ):
-        assert ds[name].attrs["units"] == units and ds[name].attrs["long_name"], name
+        attrs = ds[name].attrs
+        assert attrs["units"] == "1" and attrs.get("scale") == scale and attrs["long_name"], name
     assert ds["U_surface"].dims == ("history_time",)
     assert np.array_equal(ds["alpha_wall"].values, result.alpha_wall)
     # the histories are the run's own: the surface U in the history is the snapshots' U(H)
     t_last = ds["history_time"].values[-1]
     assert t_last == pytest.approx(100.0) and ds["U_surface"].values[-1] == ds["U"].values[-1, -1]
     assert ds.attrs["scene"] == "slope" and ds.attrs["natmetric_version"] == nm.__version__
-    assert ds.attrs["param_yield"] == 0.3 and ds.attrs["alpha_max_residual"] > 0
+    assert ds.attrs["param_yield"] == 0.3 and float(ds["alpha_max_residual"]) > 0
     assert len(ds.attrs["declaration_sha256"]) == 64
 
 
@@ -63,7 +64,7 @@ def test_netcdf_round_trip(result, tmp_path):
     path = to_netcdf(ds, tmp_path / "run.nc")
     back = xr.open_dataset(path)
     assert np.array_equal(back["alpha"].values, ds["alpha"].values)
-    assert back.attrs["param_h"] == 2.0 and back["sigma"].attrs["units"] == "S"
+    assert back.attrs["param_h"] == 2.0 and back["sigma"].attrs["scale"] == "S"
     assert [p.name for p in tmp_path.iterdir()] == ["run.nc"]  # no temporary file left
 
 
@@ -87,8 +88,8 @@ def test_bad_outputs_and_grids_are_refused_before_anything_runs(tmp_path):
 
 
 def test_attributes_netcdf_can_store():
-    assert attr_value(True) == 1 and attr_value(None) == "none" and attr_value(np.int64(3)) == 3
-    assert attr_value(float("inf")) == "none" and json.loads(attr_value({"a": 1})) == {"a": 1}
+    assert attr_value(True) == "true" and attr_value(None) is None and attr_value(np.int64(3)) == 3
+    assert attr_value(float("inf")) is None and json.loads(attr_value({"a": 1})) == {"a": 1}
 
 
 def test_metadata_beside_a_file(tmp_path):

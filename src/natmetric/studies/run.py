@@ -100,35 +100,51 @@ class SceneRun:
     #: the declared observables at every sample: [sample] or [sample, node]
     series: dict = field(default_factory=dict, repr=False)
 
-    def to_dataset(self):
-        """The run as an :class:`xarray.Dataset`.
+    def to_dataset(self, material=None, density: float | None = None):
+        """The run as an :class:`xarray.Dataset` (CF-1.10 metadata).
+
+        Parameters
+        ----------
+        material : Material, optional
+            The paste (natmetric.studies.units.Material, or a fit's): adds the SI form
+            of every quantity whose model unit is known beside it (``time_s``, ...).
+        density : float, optional
+            The paste's density (kg/m^3), for lengths and velocities in SI units.
 
         Returns
         -------
         xarray.Dataset
             One variable per field, sampled every SAMPLE_INTERVAL tau0: on the
             dims ``time`` and ``zeta`` for a column scene, on ``time`` for a
-            homogeneous one; the parameters, the summary, the scene, the natmetric
-            version and the declaration's sha256 as attributes.
+            homogeneous one; the declared observables at every sample; the
+            summary's numbers as 0-d variables; the parameters, the status, the
+            scene, the natmetric version and the declaration's sha256 as attributes.
         """
-        from natmetric.studies.dataset import column_dataset, info, provenance, series_dataset
+        from natmetric.studies.dataset import (
+            column_dataset,
+            finish,
+            info,
+            provenance,
+            series_dataset,
+        )
 
         attrs = provenance(self.scene, self.params)
         attrs["declaration_sha256"] = self.declaration_sha256
         summary = self.summary()
-        attrs.update({k: v for k, v in summary.items()
-                      if k not in ("scene", "params", "wall_seconds")})  # fmt: skip
+        taken = {*self.fields, *self.series}  # a homogeneous run's observables at t_end
+        values = {(f"{k}_final" if k in taken else k): v for k, v in summary.items()
+                  if k not in ("scene", "params", "wall_seconds")}  # fmt: skip
         if self.cells is None:
-            ds = series_dataset(self.fields, self.times, self.samples, attrs)
+            ds = series_dataset(self.fields, self.times, self.samples, attrs, values=values)
         else:
-            ds = column_dataset(self.fields, self.samples,
-                                {"time": self.times, "zeta": self.zeta}, attrs=attrs)  # fmt: skip
-        for name, values in self.series.items():  # the observables as time series
+            ds = column_dataset(self.fields, self.samples, {"time": self.times,
+                                "zeta": self.zeta}, attrs=attrs, values=values)  # fmt: skip
+        for name, series in self.series.items():  # the observables as time series
             if name in ds:
                 continue
             dims = ("time",) if self.cells is None else ("time", "zeta")
-            ds[name] = (dims, np.asarray(values, dtype=float), info(name))
-        return ds
+            ds[name] = (dims, np.asarray(series, dtype=float), info(name))
+        return finish(ds, material, density)
 
     def summary(self) -> dict:
         out = {

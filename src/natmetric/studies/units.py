@@ -123,3 +123,38 @@ def read_material(path: str | Path) -> MaterialFit:
     if not isinstance(obj, dict):
         raise NatmetricInputError(f"{path}: not a fit file (not a JSON object)", ("fit",))
     return MaterialFit.from_json(obj, str(path))
+
+
+def material_arguments(p, lengths: bool = True) -> None:
+    """The flags of a command whose results can also be given in SI units: ``--fit`` (a
+    fit's material) and, where lengths need it, ``--density``."""
+    p.add_argument("--fit", metavar="FIT.json", default=None,
+                   help="a fit's material (natmetric fit --json): sigma_Y/S is the fit's, "
+                        "and the results come in SI units too (default: model units only; "
+                        "not with --yield)")  # fmt: skip
+    if lengths:
+        p.add_argument("--density", type=float, metavar="RHO", default=None,
+                       help="the paste's density, kg/m^3, > 0, with --fit: lengths and "
+                            "velocities in SI units too (default: none; stresses, times "
+                            "and rates only)")  # fmt: skip
+
+
+def material_from(args) -> tuple[Material | None, float | None]:
+    """(Material or None, density or None) from the flags of :func:`material_arguments`;
+    ``args.yield_`` is set to the material's sigma_Y/S (giving both is refused)."""
+    path = getattr(args, "fit", None)
+    density = getattr(args, "density", None)
+    if path is None:
+        if density is not None:
+            raise NatmetricInputError("density converts lengths with a fit's material: "
+                                      "give a fit too", ("density", "fit"))  # fmt: skip
+        return None, None
+    if getattr(args, "yield_", None) is not None:
+        raise NatmetricInputError("yield_ and fit both give sigma_Y/S: give one (the fit's "
+                                  "is sigma_Y/S of its material)", ("yield_", "fit"))  # fmt: skip
+    material = read_material(path).material
+    if density is not None:
+        density = check_number("density", density, "> 0", "kg/m^3")
+    if hasattr(args, "yield_"):
+        args.yield_ = material.yield_
+    return material, density

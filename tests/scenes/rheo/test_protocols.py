@@ -7,6 +7,7 @@ import pytest
 
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.rheo import flow as f
+from natmetric.studies.dataset import results_of
 
 Y = 0.3
 
@@ -32,11 +33,11 @@ def test_the_yield_stress_is_where_eps_reaches_sigma_y_squared():
 
 def test_startup_overshoots_and_tends_to_the_flow_curve():
     ds = f.startup(0.1, Y)
-    a = ds.attrs
+    a = results_of(ds)
     assert a["overshoot_stress"] > a["steady_stress"] > f.yield_stress(Y)
     assert a["steady_stress"] == pytest.approx(a["closed_form_stress"], rel=1e-10)
     assert 0 < a["overshoot_strain"] < 1
-    fast = f.startup(1.0, Y).attrs
+    fast = results_of(f.startup(1.0, Y))
     assert fast["overshoot_stress"] > a["overshoot_stress"]  # higher at a higher rate
 
 
@@ -45,7 +46,8 @@ def test_creep_below_yield_is_a_solid_and_above_flows_at_the_flow_curves_rate():
     assert np.array_equal(below["strain"].values, np.full(below.sizes["time"], 0.25))
     assert (below["rate"].values == 0).all()
     above = f.creep(0.4, Y)
-    assert above.attrs["final_rate"] == pytest.approx(above.attrs["closed_form_rate"], rel=1e-9)
+    r = results_of(above)
+    assert r["final_rate"] == pytest.approx(r["closed_form_rate"], rel=1e-9)
     assert above["strain"].values[-1] > 10
 
 
@@ -53,14 +55,14 @@ def test_a_strain_step_below_yield_does_not_relax_at_all():
     ds = f.step_strain(0.2, Y)
     assert (ds["sigma"].values == 0.2).all()  # a solid: not a digit moves
     big = f.step_strain(0.6, Y)
-    assert big.attrs["final_stress"] == pytest.approx(big.attrs["closed_form_residual"],
+    assert results_of(big)["final_stress"] == pytest.approx(results_of(big)["closed_form_residual"],
                                                       rel=1e-8)  # fmt: skip
 
 
 def test_after_steady_flow_the_stress_relaxes_to_the_closed_form_residual():
     """The memory: at Eps = (sigma_Y/S)^2 the relaxation stops with a residual stress."""
     ds = f.relaxation(0.1, Y)
-    a = ds.attrs
+    a = results_of(ds)
     assert a["residual_stress"] == pytest.approx(a["closed_form_residual"], rel=1e-8)
     assert 0 < a["residual_stress"] < a["stress_at_cessation"] and a["residual_n1"] > 0
 
@@ -80,7 +82,7 @@ def test_laos_departs_from_linear_exactly_at_the_yield_amplitude_and_crosses_ove
     assert abs(below["G_loss"]) < 1e-12 and above["G_loss"] > 1e-3
     assert below["I3_I1"] < 1e-12 < above["I3_I1"]
     ds = f.laos(np.logspace(-1, 1, 21), 0.1, Y)
-    cross = ds.attrs["crossover_amplitude"]
+    cross = results_of(ds)["crossover_amplitude"]
     assert 2.5 * ya < cross < 3.5 * ya  # measured: 2.93 times the yield amplitude
 
 
@@ -125,7 +127,7 @@ def test_slow_laos_crosses_over_where_an_elastic_perfectly_plastic_solid_does():
     assert epp == pytest.approx(3.11, abs=0.01)
     ya = f.yield_stress(Y)
     ds = f.laos(np.linspace(2.9, 3.4, 6) * ya, 0.01, Y)
-    assert ds.attrs["crossover_amplitude"] / ya == pytest.approx(epp, rel=0.05)
+    assert results_of(ds)["crossover_amplitude"] / ya == pytest.approx(epp, rel=0.05)
     # the flow point: at the crossover the stress amplitude is the yield stress, as a
     # rheologist reads it (0.04 % measured; 23 % above at omega tau0 = 0.1, the viscous part)
-    assert ds.attrs["crossover_stress"] == pytest.approx(Y, rel=0.005)
+    assert results_of(ds)["crossover_stress"] == pytest.approx(Y, rel=0.005)

@@ -101,11 +101,50 @@ def _material(args):
     return m, m.yield_
 
 
+#: the attributes of a Dataset's file that its JSON leaves out (they describe the file)
+FILE_ONLY = ("Conventions", "title", "references", "units_note")
+
+
 def _json_of(ds) -> dict:
-    """A protocol's Dataset as JSON: its attributes and its variables as lists."""
-    out = dict(ds.attrs)
+    """A protocol's Dataset as JSON: its attributes, its results (0-d variables) as
+    numbers (null where not known) and its curves as lists."""
+    from natmetric.studies.dataset import results_of
+
+    out = {k: v for k, v in results_of(ds).items() if k not in FILE_ONLY}
     for name in (*ds.coords, *ds.data_vars):
-        out[name] = [float(v) for v in ds[name].values]
+        if ds[name].ndim:
+            out[name] = [float(v) for v in ds[name].values]
+    return out
+
+
+#: the data set of a fit that a protocol's figure draws: (kind, axis) by protocol
+DRAWS = {"flow-curve": ("flow-curve", "shear_rate"), "saos": ("oscillation", "angular_frequency"),
+         "laos": ("oscillation", "strain_amplitude")}  # fmt: skip
+
+
+def _fit_data(fit_path: str, protocol: str) -> list:
+    """The data sets of a fit file that the protocol's figure draws (its own kind), read
+    from where the fit was made or beside the fit file; a file no longer there is said
+    in a warning and left out."""
+    from pathlib import Path
+
+    from natmetric.scenes.rheo.data import read_any
+    from natmetric.scenes.rheo.fit import read_fit
+
+    if protocol not in DRAWS:
+        return []
+    kind, axis = DRAWS[protocol]
+    out = []
+    for source in read_fit(fit_path).sources:
+        path = Path(source)
+        if not path.exists() and (Path(fit_path).parent / source).exists():
+            path = Path(fit_path).parent / source
+        try:
+            sets = read_any(path)
+        except NatmetricInputError as exc:
+            LOG.warning("the fit's data %s are not drawn: %s", source, exc)
+            continue
+        out += [d for d in sets if d.kind == kind and d.axis == axis]
     return out
 
 
@@ -138,10 +177,11 @@ def cmd_rheo(args: argparse.Namespace) -> int:
         ds, draw = api.saos(args.omegas, amplitude=args.amplitude, **kw), figures.moduli
     else:
         ds, draw = api.laos(args.amplitudes, omega=args.omega, **kw), figures.moduli
-        ya = ds.attrs["yield_amplitude"]
+        ya = float(ds["yield_amplitude"])
         extra = [f.oscillation(a, args.omega, y)[1] for a in (0.5 * ya, 2 * ya, 8 * ya)]
     if args.plot:
-        save(draw(ds), args.plot)
+        data = _fit_data(args.fit, p) if material is not None else []
+        save(draw(ds, data=data) if data else draw(ds), args.plot)
         if extra:
             from pathlib import Path
 
@@ -156,8 +196,11 @@ def cmd_rheo(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(_json_of(ds)))
     else:
-        for k, v in ds.attrs.items():
-            print(f"{k:>24}: {v}")
+        from natmetric.studies.dataset import results_of
+
+        for k, v in results_of(ds).items():
+            if k not in FILE_ONLY:
+                print(f"{k:>24}: {v}")
     return 0
 
 
@@ -275,11 +318,15 @@ def add_commands(sub) -> None:
         p.add_argument("--yield", dest="yield_", type=float, default=None, metavar="YIELD",
                        help="sigma_Y/S, in [0, 1) (default 0.3; not with --fit)")  # fmt: skip
         p.add_argument("--fit", metavar="FIT.json",
-                       help="a fit's material (natmetric fit --json): its sigma_Y/S, and "
-                            "results in SI units too")  # fmt: skip
+                       help="a fit's material (natmetric fit --json): its sigma_Y/S, the "
+                            "results in SI units too, and its data in the figure (default: "
+                            "model units only; not with --yield)")  # fmt: skip
         p.add_argument("--json", action="store_true", help="print one JSON object")
-        p.add_argument("--save", metavar="FILE.nc", help="write the Dataset as NetCDF")
-        p.add_argument("--plot", metavar="FILE", help="draw the protocol's figure (PNG)")
+        p.add_argument("--save", metavar="FILE.nc",
+                       help="write the Dataset as NetCDF with CF-1.10 metadata (default: "
+                            "no file)")  # fmt: skip
+        p.add_argument("--plot", metavar="FILE",
+                       help="draw the protocol's figure to FILE, PNG (default: none)")
         _quiet(p)
         p.set_defaults(func=cmd_rheo, command=f"rheo {name}", command_parser=p,
                        flag_aliases=ALIASES.get(name, {}))  # fmt: skip
@@ -304,7 +351,8 @@ def add_commands(sub) -> None:
                     help="the data's relative noise, in (0, 1) or as a percentage: 0.02 or 2%% "
                          "(default: estimated from replicates or a smooth fit)")  # fmt: skip
     fi.add_argument("--plot", metavar="FILE", help="draw the data, every model's curves and "
-                                                   "the residuals (PNG)")  # fmt: skip
+                                                   "the residuals to FILE, PNG (default: "
+                                                   "none)")  # fmt: skip
     fi.add_argument("--json", action="store_true", help="print the fit file (JSON)")
     fi.set_defaults(func=cmd_fit)
 

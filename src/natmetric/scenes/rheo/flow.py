@@ -80,50 +80,83 @@ def _rest() -> np.ndarray:
     return np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
 
 
+#: a protocol's inputs, kept as the Dataset's attributes (its results are variables)
+INPUTS = ("protocol", "rate", "yield", "stress", "t_flow", "strain", "amplitude", "omega",
+          "status")  # fmt: skip
+#: long_name and scale (natmetric.studies.cf) of the protocols' variables and results
+NAMES: dict[str, tuple[str, str]] = {
+    "sigma": ("shear stress sigma_xz", "S"),
+    "strain": ("shear strain gamma", "1"),
+    "rate": ("shear rate", "1/tau0"),
+    "strain_rate": ("shear rate", "1/tau0"),
+    "shear_rate": ("shear rate", "1/tau0"),
+    "omega": ("angular frequency", "1/tau0"),
+    "strain_amplitude": ("strain amplitude gamma_0", "1"),
+    "sigma_closed_form": ("steady shear stress in closed form", "S"),
+    "G_storage": ("storage modulus G' of the first harmonic", "S"),
+    "G_loss": ("loss modulus G'' of the first harmonic", "S"),
+    "I3_I1": ("third over first harmonic of the stress", "1"),
+    "overshoot_stress": ("largest stress of the startup (the overshoot)", "S"),
+    "overshoot_strain": ("strain at the overshoot", "1"),
+    "steady_stress": ("stress at the end of the startup", "S"),
+    "closed_form_stress": ("steady shear stress at the rate, in closed form", "S"),
+    "yield_stress": ("shear stress below which steady shear does not flow", "S"),
+    "final_strain": ("strain at the end", "1"),
+    "final_rate": ("shear rate at the end", "1/tau0"),
+    "closed_form_rate": ("steady shear rate at the stress, in closed form", "1/tau0"),
+    "stress_at_cessation": ("shear stress when the shear stops", "S"),
+    "residual_stress": ("residual shear stress at the end", "S"),
+    "closed_form_residual": ("residual shear stress in closed form", "S"),
+    "residual_n1": ("residual first normal stress difference N1", "S"),
+    "initial_stress": ("shear stress after the strain step", "S"),
+    "final_stress": ("shear stress at the end", "S"),
+    "stress_amplitude": ("largest shear stress over the last two cycles", "S"),
+    "crossover_amplitude": ("strain amplitude where G' = G''", "1"),
+    "crossover_stress": ("stress amplitude at the crossover", "S"),
+    "yield_amplitude": ("strain amplitude at which the elastic stress reaches yield", "1"),
+}
+
+
+def _var(dims: tuple[str, ...], values, name: str, long_name: str | None = None):
+    """A protocol's variable: its values with the CF attributes of NAMES (or ``long_name``)."""
+    from natmetric.studies.dataset import info
+
+    attrs = info(name, NAMES)
+    if long_name:
+        attrs["long_name"] = long_name
+    return (dims, np.asarray(values, dtype=float), attrs)
+
+
 def _dataset(protocol: str, data: dict, coords: dict, attrs: dict):
-    """A protocol's Dataset: ``data`` and ``coords`` as xarray takes them, the provenance
-    and ``attrs`` as attributes NetCDF can store."""
+    """A protocol's Dataset: ``data`` and ``coords`` as xarray takes them, the inputs of
+    ``attrs`` as attributes and its results as 0-d variables (CF-1.10)."""
     import xarray as xr
 
-    from natmetric.studies.dataset import attr_value, provenance
+    from natmetric.studies.dataset import finish, provenance, results
 
-    meta = provenance(f"rheo {protocol}", {}) | attrs
-    return xr.Dataset(data, coords=coords, attrs={k: attr_value(v) for k, v in meta.items()})
+    inputs = {k: v for k, v in attrs.items() if k in INPUTS}
+    more, scalars = results({k: v for k, v in attrs.items() if k not in INPUTS}, NAMES)
+    meta = provenance(f"rheo {protocol}", {}) | inputs | more
+    return finish(xr.Dataset({**data, **scalars}, coords=coords, attrs=meta))
 
 
 def _series(protocol: str, times, samples, attrs: dict, extra: dict | None = None):
     """A protocol's Dataset on ``time``: sigma, N1, N2 (and ``extra`` variables)."""
     b = {c: samples[:, i] for i, c in enumerate(COMPONENTS) if i < samples.shape[1]}
-    data = {
-        "sigma": (("time",), b["bxz"], {"long_name": "shear stress sigma_xz/S", "units": "S"}),
-        "n1": (("time",), b["bxx"] - b["bzz"],
-               {"long_name": "first normal stress difference N1/S", "units": "S"}),
-        "n2": (("time",), b["byy"] - b["bzz"],
-               {"long_name": "second normal stress difference N2/S", "units": "S"}),
-    }  # fmt: skip
-    for name, (values, long_name, units) in (extra or {}).items():
-        data[name] = (("time",), np.asarray(values, dtype=float),
-                      {"long_name": long_name, "units": units})  # fmt: skip
-    coords = {"time": (("time",), np.asarray(times, dtype=float),
-                       {"long_name": "time t", "units": "tau0"})}  # fmt: skip
+    data = {"sigma": _var(("time",), b["bxz"], "sigma"),
+            "n1": _var(("time",), b["bxx"] - b["bzz"], "n1"),
+            "n2": _var(("time",), b["byy"] - b["bzz"], "n2")}  # fmt: skip
+    for name, values in (extra or {}).items():
+        data[name] = _var(("time",), values, name)
+    coords = {"time": _var(("time",), times, "time")}
     return _dataset(protocol, data, coords, attrs)
 
 
-def _si(ds, material: Material | None, stress_vars=("sigma", "n1", "n2")):
-    """Add the SI versions of a protocol's stresses and time (``material`` given)."""
-    if material is None:
-        return ds
-    for v in stress_vars:
-        if v in ds:
-            ds[f"{v}_Pa"] = ds[v] * material.S
-            ds[f"{v}_Pa"].attrs = {"long_name": ds[v].attrs["long_name"].replace("/S", ""),
-                                   "units": "Pa"}  # fmt: skip
-    if "time" in ds.coords:
-        ds = ds.assign_coords(time_s=("time", ds["time"].values * material.tau0))
-        ds["time_s"].attrs = {"long_name": "time t", "units": "s"}
-    ds.attrs.update({"S_Pa": material.S, "sigma_Y_Pa": material.sigma_Y,
-                     "eta_p_Pa_s": material.eta_p, "tau0_s": material.tau0})  # fmt: skip
-    return ds
+def _si(ds, material: Material | None):
+    """``ds`` with the SI form of every quantity beside it (``material`` given)."""
+    from natmetric.studies.dataset import finish
+
+    return finish(ds, material)
 
 
 # --- steady shear: the closed form ---------------------------------------------------
@@ -220,7 +253,7 @@ def startup(rate: float, yield_: float, t_end: float | None = None, material=Non
              "overshoot_strain": float(rate * t[k]) if sigma.size else None,
              "steady_stress": float(sigma[-1]) if sigma.size else None,
              "closed_form_stress": steady_stress(rate, yield_)}  # fmt: skip
-    ds = _series("startup", t, q, attrs, {"strain": (rate * t, "shear strain gamma", "1")})
+    ds = _series("startup", t, q, attrs, {"strain": rate * t})
     return _si(ds, material)
 
 
@@ -239,25 +272,19 @@ def flow_curve(rates, yield_: float, material=None):
         n1.append(float(ds["n1"].values[-1]))
         closed.append(steady_stress(rate, yield_))
         steady.append(bool(np.ptp(tail) <= 1e-6 * max(abs(tail[-1]), 1e-12)))
-    coords = {"shear_rate": (("shear_rate",), np.array(rates),
-                             {"long_name": "shear rate", "units": "1/tau0"})}  # fmt: skip
+    from natmetric.studies.dataset import info
+
+    axis = ("shear_rate",)
+    coords = {"shear_rate": _var(axis, rates, "shear_rate")}
     data = {
-        "sigma": (("shear_rate",), np.array(sig),
-                  {"long_name": "steady shear stress sigma_xz/S", "units": "S"}),
-        "sigma_closed_form": (("shear_rate",), np.array(closed),
-                              {"long_name": "closed form of steady shear, (*3)", "units": "S"}),
-        "n1": (("shear_rate",), np.array(n1),
-               {"long_name": "steady N1/S", "units": "S"}),
-        "steady": (("shear_rate",), np.array(steady, dtype=np.int8),
-                   {"long_name": "steady over the last 10 tau0 (1) or not (0)", "units": "1"}),
-    }  # fmt: skip
+        "sigma": _var(axis, sig, "sigma", "steady shear stress sigma_xz"),
+        "sigma_closed_form": _var(axis, closed, "sigma_closed_form"),
+        "n1": _var(axis, n1, "n1", "steady first normal stress difference N1"),
+        "steady": (axis, np.array(steady, dtype=np.int8), info("steady")),
+    }
     ds = _dataset("flow-curve", data, coords, {"protocol": "flow-curve", "yield": yield_,
                                                "yield_stress": yield_stress(yield_)})  # fmt: skip
-    if material is not None:
-        ds = ds.assign_coords(shear_rate_per_s=("shear_rate", np.array(rates) / material.tau0))
-        ds["shear_rate_per_s"].attrs = {"long_name": "shear rate", "units": "1/s"}
-        ds = _si(ds, material, ("sigma", "sigma_closed_form", "n1"))
-    return ds
+    return _si(ds, material)
 
 
 def creep(stress: float, yield_: float, t_end: float = 200.0, material=None):
@@ -277,8 +304,7 @@ def creep(stress: float, yield_: float, t_end: float = 200.0, material=None):
     attrs = {"protocol": "creep", "stress": stress, "yield": yield_, "status": STATUS[status],
              "final_strain": float(strain[-1]), "final_rate": float(rate[-1]),
              "closed_form_rate": steady_state(stress, yield_)[0]}  # fmt: skip
-    ds = _series("creep", t, full, attrs, {"strain": (strain, "shear strain gamma", "1"),
-                                           "rate": (rate, "shear rate", "1/tau0")})  # fmt: skip
+    ds = _series("creep", t, full, attrs, {"strain": strain, "rate": rate})
     return _si(ds, material)
 
 
@@ -307,7 +333,7 @@ def relaxation(rate: float, yield_: float, t_flow: float | None = None, t_after:
              "residual_n1": float(q[-1, 0] - q[-1, 2])}  # fmt: skip
     keep = t >= t_flow - 10.0
     ds = _series("relaxation", t[keep] - t_flow, q[keep], attrs)
-    ds["time"].attrs["long_name"] = "time since the cessation of shear"
+    ds["time"].attrs["long_name"] = "time since the shear stopped"
     return _si(ds, material)
 
 
@@ -388,9 +414,7 @@ def oscillation(amplitude: float, omega: float, yield_: float, cycles: int = 12,
     numbers, t, q, applied, per_cycle = _cycles(amplitude, omega, yield_, cycles, per_cycle)
     amplitude, omega = numbers["amplitude"], numbers["omega"]
     cyc = slice(len(t) - per_cycle - 1, len(t))
-    extra = {"strain": (applied[cyc], "shear strain gamma", "1"),
-             "strain_rate": (amplitude * omega * np.cos(omega * t[cyc]), "shear rate",
-                             "1/tau0")}  # fmt: skip
+    extra = {"strain": applied[cyc], "strain_rate": amplitude * omega * np.cos(omega * t[cyc])}
     return numbers, _series("oscillation", t[cyc], q[cyc], numbers, extra)
 
 
@@ -415,19 +439,14 @@ def laos(amplitudes, omega: float, yield_: float, material=None):
     # the stress amplitude at the crossover: where the flow point puts the yield stress
     cross_stress = oscillation(cross, omega, yield_)[0]["stress_amplitude"] if cross else None
     axis = ("strain_amplitude",)
-    data = {
-        "G_storage": (axis, g1, {"long_name": "storage modulus G' (first harmonic)", "units": "S"}),
-        "G_loss": (axis, g2, {"long_name": "loss modulus G'' (first harmonic)", "units": "S"}),
-        "I3_I1": (axis, i3, {"long_name": "third over first harmonic of the stress",
-                             "units": "1"}),
-    }  # fmt: skip
-    amp_info = {"long_name": "strain amplitude gamma_0", "units": "1"}
-    coords = {"strain_amplitude": (axis, np.array(amps), amp_info)}
+    data = {"G_storage": _var(axis, g1, "G_storage"), "G_loss": _var(axis, g2, "G_loss"),
+            "I3_I1": _var(axis, i3, "I3_I1")}  # fmt: skip
+    coords = {"strain_amplitude": _var(axis, amps, "strain_amplitude")}
     ds = _dataset("laos", data, coords, {"protocol": "laos", "omega": omega, "yield": yield_,
                                          "crossover_amplitude": cross,
                                          "crossover_stress": cross_stress,
                                          "yield_amplitude": yield_stress(yield_)})  # fmt: skip
-    return _si(ds, material, ("G_storage", "G_loss"))
+    return _si(ds, material)
 
 
 def saos(omegas, yield_: float, amplitude: float | None = None, material=None):
@@ -437,14 +456,9 @@ def saos(omegas, yield_: float, amplitude: float | None = None, material=None):
     amplitude = amplitude or (0.1 * yield_stress(yield_) if yield_ > 0 else 1e-3)
     rows = [oscillation(amplitude, w, yield_)[0] for w in omegas]
     axis = ("omega",)
-    data = {
-        "G_storage": (axis, [r["G_storage"] for r in rows],
-                      {"long_name": "storage modulus G'", "units": "S"}),
-        "G_loss": (axis, [r["G_loss"] for r in rows],
-                   {"long_name": "loss modulus G''", "units": "S"}),
-    }  # fmt: skip
-    coords = {"omega": (axis, np.asarray(omegas, dtype=float),
-                        {"long_name": "angular frequency", "units": "1/tau0"})}  # fmt: skip
+    data = {"G_storage": _var(axis, [r["G_storage"] for r in rows], "G_storage"),
+            "G_loss": _var(axis, [r["G_loss"] for r in rows], "G_loss")}  # fmt: skip
+    coords = {"omega": _var(axis, omegas, "omega")}
     ds = _dataset("saos", data, coords, {"protocol": "saos", "amplitude": amplitude,
                                          "yield": yield_})  # fmt: skip
-    return _si(ds, material, ("G_storage", "G_loss"))
+    return _si(ds, material)

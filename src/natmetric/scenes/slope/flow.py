@@ -149,27 +149,36 @@ class SlopeResult:
         """The JSON fields of `natmetric slope --json`."""
         return summarize(self, SUMMARY_FIELDS)
 
-    def to_dataset(self):
-        """The run as an :class:`xarray.Dataset`.
+    def to_dataset(self, material=None, density: float | None = None):
+        """The run as an :class:`xarray.Dataset` (CF-1.10 metadata).
+
+        Parameters
+        ----------
+        material : Material, optional
+            The paste (natmetric.studies.units.Material, or a fit's): adds the SI form
+            of every quantity beside it (``sigma_Pa``, ``time_s``, ...); its
+            sigma_Y/S should be the case's ``yield_``.
+        density : float, optional
+            The paste's density (kg/m^3), for lengths and velocities in SI units.
 
         Returns
         -------
         xarray.Dataset
             ``alpha``, ``sigma`` (sigma~) and ``U`` on the dims ``time`` (the
             snapshot step times) and ``zeta``; ``alpha_max``, ``alpha_wall`` and
-            ``U_surface`` on ``history_time`` (every 0.05 tau0); the case, the
-            summary's observables, the scene, the natmetric version and the
-            declaration's sha256 as attributes.
+            ``U_surface`` on ``history_time`` (every 0.05 tau0); the summary's
+            results as 0-d variables (flags as int8); the case, the status, the
+            scene, the natmetric version and the declaration's sha256 as attributes.
         """
-        from natmetric.studies.dataset import column_dataset, provenance
+        from natmetric.studies.dataset import column_dataset, finish, provenance
 
         shaken = self.case.omega > 0
         params = {k.rstrip("_"): v for k, v in asdict(self.case).items()}
         attrs = provenance("shaken_layer" if shaken else "slope", params, kernel())
         summary = self.summary()
-        attrs.update({k: summary[k] for k in SUMMARY_FIELDS if k != "wall_seconds"})
-        attrs.update({f"energy_{k}": v for k, v in summary["energy"].items()})
-        return column_dataset(
+        values = {k: summary[k] for k in SUMMARY_FIELDS if k != "wall_seconds"}
+        values["energy"] = summary["energy"]
+        ds = column_dataset(
             self.FIELDS,
             self.snapshots,
             {
@@ -184,7 +193,9 @@ class SlopeResult:
                 "U_surface": self.u_surface,
             },
             attrs,
+            values=values,
         )
+        return finish(ds, material, density)
 
 
 def steady_prediction(case: SlopeCase) -> tuple[float | None, float | None]:
