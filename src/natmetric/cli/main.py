@@ -24,6 +24,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import DEFAULT_CFL
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
@@ -69,13 +70,36 @@ def _settings(pairs: Sequence[str]) -> dict[str, float]:
     return out
 
 
+def _is_homogeneous(args: argparse.Namespace) -> bool:
+    """Whether ``args.scene`` is a homogeneous scene (no column: no cells, no Courant number)."""
+    return not _scene(args.scene).depends_on
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     import json
 
+    from natmetric.studies.dataset import check_output
     from natmetric.studies.run import run
+    from natmetric.studies.units import material_from
 
     scene = _scene(args.scene)
-    result = run(scene, _settings(args.set or []), args.t_end, args.cells, args.cfl, args.scene)
+    settings = _settings(args.set or [])
+    if args.save:
+        check_output(args.save, (".nc",), "--save")
+    args.yield_ = None
+    material, density = material_from(args)
+    if material is not None:
+        if "yield" in settings:
+            raise NatmetricInputError("--set yield and --fit both give sigma_Y/S: give one")
+        if "yield" in scene.params:
+            settings["yield"] = material.yield_
+    cfl = DEFAULT_CFL if args.cfl is None else args.cfl
+    result = run(scene, settings, args.t_end, args.cells, cfl, args.scene)
+    if args.save:
+        from natmetric.studies.dataset import to_netcdf
+
+        logging.getLogger("natmetric").info(
+            "wrote %s", to_netcdf(result.to_dataset(material, density), args.save))
     summary = result.summary()
     if args.json:
         print(json.dumps(summary, indent=2))
@@ -141,8 +165,11 @@ def cmd_derive(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from natmetric.numerics.problem import DEFAULT_CFL
+    from natmetric.numerics.problem import MAX_CELLS, MIN_CELLS
     from natmetric.studies.executors import jobs_arg
+    from natmetric.studies.flags import Idle, declare
+    from natmetric.studies.layer import CELLS
+    from natmetric.studies.units import material_arguments
     from natmetric.version import __version__
 
     parser = argparse.ArgumentParser(
@@ -151,17 +178,23 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"natmetric {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="check every derivation of the paper, by equation label")
-    v.add_argument("--topic", action="append", help="run only this topic (repeatable)")
+    v.add_argument("--topic", action="append",
+                   help="run only this topic, repeatable (default: every topic; --list "
+                        "names them)")  # fmt: skip
     v.add_argument("--latex", action="store_true", help="print derived forms as LaTeX")
     v.add_argument("--brief", action="store_true", help="do not print the derived forms")
     v.add_argument(
         "--jobs",
         type=jobs_arg,
         default=min(2, os.cpu_count() or 1),
-        help="topics run in parallel processes (default: up to 2)",
+        help="topics run in parallel processes, an integer >= 1 (default: up to 2)",
     )
     v.add_argument("--list", action="store_true", help="list topics and checks, run nothing")
     v.set_defaults(func=cmd_verify)
+    declare(v, Idle(("--topic", "--latex", "--brief", "--jobs"), lambda a: a.list,
+                    "with --list: it lists the topics and checks and runs nothing"),
+            Idle(("--latex",), lambda a: a.brief,
+                 "with --brief: the derived forms are not printed"))  # fmt: skip
 
     c = sub.add_parser("codegen", help="regenerate the generated kernels from the symbolic core")
     c.add_argument(
@@ -170,7 +203,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="exit 1 if the committed generated code is stale; write nothing",
     )
     c.add_argument("scene", nargs="?", help="a scene: NAME, module:NAME or file.py:NAME")
-    c.add_argument("--out", metavar="DIR", help="write the scene's module to DIR")
+    c.add_argument("--out", metavar="DIR",
+                   help="with SCENE: write the scene's module to DIR (default: the per-user "
+                        "cache)")  # fmt: skip
     c.set_defaults(func=cmd_codegen)
 
     d = sub.add_parser("derive", help="print a scene's reduced system as derived")
@@ -181,13 +216,27 @@ def build_parser() -> argparse.ArgumentParser:
 
     ru = sub.add_parser("run", help="integrate any scene (registered, module:NAME, file.py:NAME)")
     ru.add_argument("scene", help="a scene: NAME, module:NAME or path/to/file.py:NAME")
-    ru.add_argument("--set", action="append", metavar="NAME=VALUE", help="a parameter value")
-    ru.add_argument("--t-end", type=float, default=None, help="end time / tau0")
-    ru.add_argument("--cells", type=int, default=None, help="cells across a column")
-    ru.add_argument("--cfl", type=float, default=DEFAULT_CFL,
-                    help=f"Courant number of a column (default {DEFAULT_CFL})")  # fmt: skip
+    ru.add_argument("--set", action="append", metavar="NAME=VALUE",
+                    help="a parameter value in the range the scene declares, repeatable "
+                         "(default: the declared defaults)")  # fmt: skip
+    ru.add_argument("--t-end", type=float, default=None,
+                    help="end time, tau0, in (0, 1e6] (default: the scene's t_end)")  # fmt: skip
+    ru.add_argument("--cells", type=int, default=None,
+                    help=f"cells across a column, in [{MIN_CELLS}, {MAX_CELLS}] (default "
+                         f"{CELLS.default}; column scenes only)")  # fmt: skip
+    ru.add_argument("--cfl", type=float, default=None,
+                    help=f"Courant number of a column, in (0, 1] (default {DEFAULT_CFL}; "
+                         "column scenes only)")  # fmt: skip
     ru.add_argument("--json", action="store_true", help="print one JSON object")
+    ru.add_argument("--save", metavar="FILE.nc",
+                    help="write the run as NetCDF with CF-1.10 metadata (default: no "
+                         "file)")  # fmt: skip
+    material_arguments(ru)
     ru.set_defaults(func=cmd_run)
+    declare(ru, Idle(("--cells", "--cfl"), _is_homogeneous,
+                     "for a homogeneous scene: it has no column"),
+            Idle(("--density",), lambda a: not a.save, "without --save: lengths in SI units "
+                 "are written to the NetCDF file only"))  # fmt: skip
 
     from natmetric.declaration.registry import entries
 
@@ -238,6 +287,9 @@ def configure_logging(verbosity: int) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from natmetric.studies.flags import refuse_idle, typed_flags
+
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -245,6 +297,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     configure_logging(args.verbose - args.quiet if args.verbose or args.quiet else 0)
     try:
+        args.typed = typed_flags(args.command_parser, argv)
+        refuse_idle(args, args.typed)  # a flag that would do nothing here
         return args.func(args)
     except NatmetricInputError as exc:  # bad input: exit 2, one line, nothing written
         text = in_flags(exc, args.command_parser, getattr(args, "flag_aliases", None))

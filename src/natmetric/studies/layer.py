@@ -31,7 +31,7 @@ from natmetric.numerics.problem import (
 )
 from natmetric.numerics.windows import finite_or_none
 from natmetric.params import Param, check_number
-from natmetric.studies.accuracy import DEFAULT_ACCURACY, cells_for, check_accuracy
+from natmetric.studies.accuracy import ACCURACY, DEFAULT_ACCURACY, cells_for, check_accuracy
 from natmetric.studies.driver import Forcing, Setup, integrate
 
 #: The layer's parameters as every layer scene declares them (section IV D units).
@@ -212,32 +212,55 @@ def summarize(result, fields: tuple[str, ...]) -> dict:
     return out
 
 
-def case_arguments(p, required: bool = True) -> None:
-    """The flags of one layer case on an argparse parser (every layer scene's commands)."""
-    p.add_argument("--h", type=float, required=required, help="H / l0")
-    p.add_argument("--forcing", type=float, required=required, help="rho G_x H / S")
-    p.add_argument("--yield", dest="yield_", type=float, required=required, help="sigma_Y / S")
-    p.add_argument("--t-star", type=float, default=100.0, help="forcing time T* / tau0")
-    p.add_argument("--t-end", type=float, default=200.0, help="end time / tau0")
+def _range(valid: str) -> str:
+    """A declared range as a help text says it: "in [0, 1)", "> 0"."""
+    return f"in {valid}" if valid[:1] in "[(" else valid
+
+
+def case_arguments(p, defaults=None, unless=None) -> None:
+    """The flags of one layer case on an argparse parser (every layer scene's commands),
+    each with its units, range and default in its help.  ``defaults`` gives h, forcing
+    or yield_ a default (the others are required); ``unless`` names, for h, forcing or
+    yield_, the flag that stands in for it (``{"yield_": "--fit"}``): not required then."""
+    defaults, unless = defaults or {}, unless or {}
+    for flag, dest, key in (("--h", "h", "h"), ("--forcing", "forcing", "forcing"),
+                            ("--yield", "yield_", "yield")):  # fmt: skip
+        param = PARAMS[key]
+        text = f"{param.doc}, {param.units}, {_range(param.valid)}"
+        if dest in defaults:
+            text += f" (default {defaults[dest]:g})"
+        elif dest in unless:
+            text += f" (required unless {unless[dest]})"
+        else:
+            text += " (required)"
+        p.add_argument(flag, dest=dest, type=float, default=defaults.get(dest),
+                       required=dest not in defaults and dest not in unless,
+                       help=text)  # fmt: skip
+    for flag, key in (("--t-star", "t_star"), ("--t-end", "t_end")):
+        param = PARAMS[key]
+        p.add_argument(flag, type=float, default=param.default,
+                       help=f"{param.doc}, {param.units}, {_range(param.valid)} (default "
+                            f"{param.default:g}; t_end >= t_star)")  # fmt: skip
     p.add_argument(
         "--cells",
         type=int,
         default=None,
-        help="cells across the layer (default: chosen by --accuracy)",
+        help=f"cells across the layer, an integer in {CELLS.valid} (default: chosen by "
+        "--accuracy; not with --accuracy)",
     )
     accuracy_argument(p)
     p.add_argument(
         "--cfl",
         type=float,
         default=DEFAULT_CFL,
-        help=f"Courant number, (0, 1] (default {DEFAULT_CFL})",
+        help=f"Courant number, in {CFL.valid} (default {DEFAULT_CFL})",
     )
     p.add_argument(
         "--omega",
         type=float,
         default=0.0,
-        help="0: tilted slope; > 0: layer shaken at this angular frequency (1/tau0) "
-        "with --forcing the amplitude rho A omega^2 H / S",
+        help="0: tilted slope; > 0: layer shaken at this angular frequency, 1/tau0, "
+        "with --forcing the amplitude rho A omega^2 H/S (default 0)",
     )
 
 
@@ -248,13 +271,18 @@ def accuracy_argument(p) -> None:
         type=float,
         default=None,
         metavar="TOL",
-        help="target relative error of steady and residual alpha; picks the cells "
-        f"from the measured convergence (default {DEFAULT_ACCURACY})",
+        help=f"target relative error of steady and residual alpha, in {ACCURACY.valid}; "
+        f"picks the cells from the measured convergence (default {DEFAULT_ACCURACY})",
     )
 
 
 def case_from(args, **override) -> SlopeCase:
     """The case the flags of :func:`case_arguments` give (``override`` replaces some)."""
+    for name in ("h", "forcing", "yield_"):
+        if getattr(args, name) is None and name not in override:
+            param = PARAMS[name.rstrip("_")]
+            raise NatmetricInputError(f"{name} ({param.units}, {param.valid}) is required",
+                                      (name,))  # fmt: skip
     kw = dict(h=args.h, forcing=args.forcing, yield_=args.yield_, t_star=args.t_star,
               t_end=args.t_end, cells=args.cells, cfl=args.cfl, omega=args.omega,
               accuracy=args.accuracy)  # fmt: skip

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from natmetric.studies.figures import plot_target, save
+from natmetric.studies.flags import Idle, declare
 
 
 def cmd_brick(args: argparse.Namespace) -> int:
@@ -37,21 +38,35 @@ def cmd_brick(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add ``brick`` to the command line's subparsers."""
     br = sub.add_parser("brick", help="Duran's brick on a slowly tilted slope (Fig. H)")
+    from natmetric.scenes.brick.flow import DEFAULTS, RANGES
+
+    def rng(name: str) -> str:
+        lo, hi = RANGES[name]
+        return f"in ({lo:g}, {hi:g}] (default {DEFAULTS[name]:g})"
+
     br.add_argument(
         "--variant",
         choices=("coulomb", "bingham", "unified", "all"),
         default="all",
-        help="(a) coulomb, (b) bingham, (c) unified, or all",
+        help="(a) coulomb, (b) bingham, (c) unified, or all (default all)",
     )
-    br.add_argument("--tilt-rate", type=float, default=None, help="d theta/dt (default 1e-3)")
-    br.add_argument("--mu-s", type=float, default=None, help="static friction (default 0.5)")
-    br.add_argument(
-        "--T-Y",
-        dest="T_Y",
-        type=float,
-        default=None,
-        help="yield tension of the Bingham-like element (default 0.2)",
-    )
+    br.add_argument("--tilt-rate", type=float, default=None,
+                    help=f"tilt rate d theta/dt, rad per unit time, {rng('tilt_rate')}; "
+                         "bingham and unified")  # fmt: skip
+    br.add_argument("--mu-s", type=float, default=None,
+                    help=f"static friction coefficient, {rng('mu_s')}; coulomb and "
+                         "unified")  # fmt: skip
+    br.add_argument("--T-Y", dest="T_Y", type=float, default=None,
+                    help=f"yield tension of the Bingham-like element, in units of the "
+                         f"brick's weight, {rng('T_Y')}; bingham")  # fmt: skip
     br.add_argument("--json", action="store_true", help="JSON output")
-    br.add_argument("--plot", metavar="FILE", help="draw Fig. H to FILE (PNG)")
+    br.add_argument("--plot", metavar="FILE", help="draw Fig. H to FILE, PNG (default: none)")
     br.set_defaults(func=cmd_brick)
+    declare(br, Idle(("--tilt-rate",), lambda a: a.variant == "coulomb",
+                     "with --variant coulomb: Coulomb's brick slips at tan(theta) = mu_s "
+                     "whatever the tilt rate"),
+            Idle(("--mu-s",), lambda a: a.variant == "bingham",
+                 "with --variant bingham: the Bingham-like element has no static friction"),
+            Idle(("--T-Y",), lambda a: a.variant in ("coulomb", "unified"),
+                 "with --variant coulomb or unified: only the Bingham-like element has a "
+                 "yield tension"))  # fmt: skip

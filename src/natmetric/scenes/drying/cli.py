@@ -11,18 +11,21 @@ from pathlib import Path
 from natmetric.errors import NatmetricInputError
 from natmetric.studies.executors import jobs_arg
 from natmetric.studies.figures import plot_target, save
+from natmetric.studies.flags import Idle, declare
 
 LOG = logging.getLogger(__name__)
 
 
-def _drying_arguments(p: argparse.ArgumentParser) -> None:
+def _drying_arguments(p: argparse.ArgumentParser, until: bool = True) -> None:
     p.add_argument("--dry-rate", type=float, required=True, metavar="R",
-                   help="isotropic contraction rate of the natural metric, 1/tau0")  # fmt: skip
+                   help="isotropic contraction rate R of the natural metric, 1/tau0, > 0 "
+                        "(required)")  # fmt: skip
     p.add_argument("--strength", type=float, required=True, metavar="SC",
-                   help="tensile strength sigma_c/S: cracks start where the largest in-plane "
-                        "tension reaches it")  # fmt: skip
-    p.add_argument("--dry-until", type=float, default=float("inf"), metavar="T",
-                   help="the drying stops at T tau0 (default: never)")  # fmt: skip
+                   help="tensile strength sigma_c/S, > 0: cracks start where the largest "
+                        "in-plane tension reaches it (required)")  # fmt: skip
+    if until:
+        p.add_argument("--dry-until", type=float, default=float("inf"), metavar="T",
+                       help="the drying stops at T, tau0, > 0 (default: never)")  # fmt: skip
 
 
 def cmd_crack(args: argparse.Namespace) -> int:
@@ -34,8 +37,6 @@ def cmd_crack(args: argparse.Namespace) -> int:
         plot_target(args.plot)
     if args.history == "shake" and args.omega <= 0:
         raise NatmetricInputError("--history shake needs --omega W > 0 (the shaking frequency)")
-    if args.history == "slope" and args.omega != 0:
-        raise NatmetricInputError("--omega shakes the layer: use --history shake")
     case = None if args.history == "rest" else case_from(args)
     drying = DryingCase(dry_rate=args.dry_rate, strength=args.strength, yield_=args.yield_,
                         stop=args.dry_until)  # fmt: skip
@@ -133,48 +134,76 @@ def add_commands(sub) -> None:
     cr = sub.add_parser("crack", help="a history (slope, shake or rest), then drying until "
                                       "the layer cracks: the crack's orientation")  # fmt: skip
     cr.add_argument("--history", choices=("slope", "shake", "rest"), default="slope",
-                    help="what the layer went through before drying (default slope)")  # fmt: skip
+                    help="what the layer went through before drying: slope, shake or rest "
+                         "(default slope)")  # fmt: skip
     cr.add_argument("--along", choices=("x", "y"), default="x",
-                    help="the direction of the slope's flow (default x)")  # fmt: skip
-    case_arguments(cr, required=False)
-    cr.set_defaults(h=2.0, forcing=0.6, yield_=0.3)
+                    help="the direction of the slope's flow, x or y (default x)")  # fmt: skip
+    case_arguments(cr, defaults={"h": 2.0, "forcing": 0.6, "yield_": 0.3})
     _drying_arguments(cr)
     cr.add_argument("--json", action="store_true", help="print one JSON object")
-    cr.add_argument("--plot", metavar="FILE", help="draw the tensions at the onset depth (PNG)")
+    cr.add_argument("--plot", metavar="FILE",
+                    help="draw the tensions at the onset depth to FILE, PNG (default: none)")
     cr.set_defaults(func=cmd_crack)
+    flow = ("--h", "--forcing", "--t-star", "--t-end", "--cells", "--accuracy", "--cfl",
+            "--omega", "--along")  # fmt: skip
+    declare(cr, Idle(flow, lambda a: a.history == "rest",
+                     "with --history rest: the layer never moved before the drying"),
+            Idle(("--omega",), lambda a: a.history == "slope",
+                 "with --history slope: it shakes the layer (use --history shake)"),
+            Idle(("--along",), lambda a: a.history == "shake",
+                 "with --history shake: the layer is shaken along x"))  # fmt: skip
 
     cm = sub.add_parser("crack-map", help="the memory phase diagram: crack patterns over "
                                           "sigma_Y/S and the forcing")  # fmt: skip
-    _drying_arguments(cm)
-    cm.add_argument("--history", choices=("slope", "shake"), default="slope")
-    cm.add_argument("--h", type=float, default=2.0, help="H / l0 (default 2)")
-    cm.add_argument(
-        "--omega", type=float, default=0.5, help="shaking frequency in 1/tau0 (default 0.5)"
-    )
-    cm.add_argument("--out", required=True, help="output CSV (its store beside it)")
-    cm.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
+    _drying_arguments(cm, until=False)
+    cm.add_argument("--history", choices=("slope", "shake"), default="slope",
+                    help="the flow before the drying: slope or shake (default slope)")  # fmt: skip
+    cm.add_argument("--h", type=float, default=2.0,
+                    help="layer thickness H/l0, l0, > 0 (default 2)")  # fmt: skip
+    cm.add_argument("--omega", type=float, default=0.5,
+                    help="with --history shake: shaking frequency, 1/tau0, > 0 "
+                         "(default 0.5)")  # fmt: skip
+    cm.add_argument("--out", required=True, help="output CSV (its store beside it; required)")
+    cm.add_argument("--jobs", type=jobs_arg, default=None,
+                    help="processes, an integer >= 1 (default: all cores)")  # fmt: skip
     cm.add_argument("--resume", action="store_true", help="keep the cases already in --out")
-    cm.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask scheduler")
-    cm.add_argument("--plot", metavar="FILE", help="draw the phase diagram to FILE (PNG)")
+    cm.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                    help="run on this Dask scheduler, tcp://HOST:PORT (default: local "
+                         "processes)")  # fmt: skip
+    cm.add_argument("--plot", metavar="FILE",
+                    help="draw the phase diagram to FILE, PNG (default: none)")
     cm.add_argument("--quick", action="store_true", help="a 6-case map for a first look")
     cm.set_defaults(func=cmd_crack_map)
+    declare(cm, Idle(("--omega",), lambda a: a.history == "slope",
+                     "with --history slope: it is the shaking frequency (use --history "
+                     "shake)"),
+            Idle(("--jobs",), lambda a: a.scheduler is not None,
+                 "with --scheduler: the cluster has its own workers"))  # fmt: skip
 
     pr = sub.add_parser("predict", help="a fitted paste in an experiment: regime, residual "
                                         "tension, crack orientation, with uncertainty")  # fmt: skip
     pr.add_argument("fit", metavar="FIT.json", help="from natmetric fit --json")
-    pr.add_argument("--history", choices=("slope", "shake"), required=True)
+    pr.add_argument("--history", choices=("slope", "shake"), required=True,
+                    help="the experiment: slope or shake (required)")  # fmt: skip
     pr.add_argument("--angle", type=float, help="slope (required): inclination, degrees, "
                                                 "in (0, 90)")  # fmt: skip
     pr.add_argument("--amplitude", type=float, help="shake (required): amplitude, m, > 0")
     pr.add_argument("--frequency", type=float, help="shake (required): frequency, Hz, > 0")
-    pr.add_argument("--thickness", type=float, required=True, help="layer thickness H, m")
-    pr.add_argument("--density", type=float, required=True, help="paste density, kg/m^3")
+    pr.add_argument("--thickness", type=float, required=True,
+                    help="layer thickness H, m, > 0 (required)")  # fmt: skip
+    pr.add_argument("--density", type=float, required=True,
+                    help="paste density, kg/m^3, > 0 (required)")  # fmt: skip
     pr.add_argument("--duration", type=float, required=True,
-                    help="flow or shaking time T*, s (then as long at rest)")  # fmt: skip
-    pr.add_argument("--dry-rate", type=float, help="drying rate R, 1/s, > 0")
-    pr.add_argument("--strength", type=float, help="tensile strength sigma_c, Pa, > 0")
+                    help="flow or shaking time T*, s, > 0, then as long at rest "
+                         "(required)")  # fmt: skip
+    pr.add_argument("--dry-rate", type=float,
+                    help="drying rate R, 1/s, > 0, with --strength (default: no drying)")
+    pr.add_argument("--strength", type=float,
+                    help="tensile strength sigma_c, Pa, > 0, with --dry-rate (default: no "
+                         "drying)")  # fmt: skip
     pr.add_argument("--samples", type=int, default=16,
-                    help="materials drawn from the fit's uncertainties (default 16)")  # fmt: skip
+                    help="materials drawn from the fit's uncertainties, an integer >= 1 "
+                         "(default 16)")  # fmt: skip
     pr.add_argument("--accept-unidentified", action="store_true",
                     help="predict from a fit with a parameter the data do not determine "
                          "(unidentified, on a bound, at the ceiling), drawing it over its "

@@ -56,8 +56,11 @@ def cmd_shear(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add ``shear`` to the command line's subparsers."""
     sh = sub.add_parser("shear", help="steady simple shear against Bingham's law")
-    sh.add_argument("--rate", type=float, default=None, help="shear rate in 1/tau0 (0.1)")
-    sh.add_argument("--yield", dest="yield_", type=float, default=0.3, help="sigma_Y / S")
+    sh.add_argument("--rate", type=float, default=None,
+                    help="shear rate, 1/tau0, > 0 (default 0.1; not with --stress or "
+                         "--table)")  # fmt: skip
+    sh.add_argument("--yield", dest="yield_", type=float, default=0.3,
+                    help="yield stress, sigma_Y/S, in [0, 1) (default 0.3)")  # fmt: skip
     sh.add_argument(
         "--table",
         action="store_true",
@@ -67,8 +70,10 @@ def add_commands(sub) -> None:
         "--stress",
         type=float,
         default=None,
-        help="impose this shear stress sigma_xz/S instead of a rate",
+        help="impose this shear stress, sigma_xz/S, in [0, 1), instead of a rate "
+        "(default: a rate)",
     )
-    sh.add_argument("--plot", metavar="FILE", help="draw the flow curve to FILE (PNG)")
+    sh.add_argument("--plot", metavar="FILE",
+                    help="draw the flow curve to FILE, PNG (default: none)")
     sh.add_argument("--json", action="store_true", help="JSON output")
     sh.set_defaults(func=cmd_shear, flag_aliases={"shear_rate": "rate"})

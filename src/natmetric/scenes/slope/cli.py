@@ -10,8 +10,10 @@ from pathlib import Path
 from natmetric.errors import NatmetricInputError
 from natmetric.studies.executors import check_scheduler, jobs_arg
 from natmetric.studies.figures import plot_target, require_matplotlib, save
+from natmetric.studies.flags import Idle, declare
 from natmetric.studies.layer import accuracy_argument, case_arguments, case_from
 from natmetric.studies.sweeps import checked_output, sweep_command
+from natmetric.studies.units import material_arguments
 
 LOG = logging.getLogger(__name__)
 
@@ -74,7 +76,9 @@ def cmd_slope(args: argparse.Namespace) -> int:
     import json
 
     from natmetric.scenes.slope.flow import run_slope
+    from natmetric.studies.units import material_from
 
+    material, density = material_from(args)
     case = case_from(args)
     if args.plot:
         plot_target(args.plot)
@@ -95,7 +99,7 @@ def cmd_slope(args: argparse.Namespace) -> int:
     if args.save:
         from natmetric.studies.dataset import to_netcdf
 
-        LOG.info("wrote %s", to_netcdf(result.to_dataset(), args.save))
+        LOG.info("wrote %s", to_netcdf(result.to_dataset(material, density), args.save))
     summary = result.summary()
     if args.json:
         print(json.dumps(summary))
@@ -114,8 +118,6 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise NatmetricInputError("give a source file or --preset NAME (one of them)")
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
-        if args.jobs is not None:
-            raise NatmetricInputError("--jobs is for local workers; a --scheduler has its own")
     # the output and the cluster's address are checked before the cases are loaded
     sources = [Path(args.source)] if args.source else []
     out = checked_output(Path(args.out), sources)
@@ -239,21 +241,26 @@ def cmd_paper(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add the slope's subcommands to the command line's subparsers."""
     sl = sub.add_parser("slope", help="integrate one slope-flow case (section IV)")
-    case_arguments(sl)
+    case_arguments(sl, unless={"yield_": "--fit"})
     sl.add_argument("--json", action="store_true", help="print one JSON object")
-    sl.add_argument("--plot", metavar="FILE", help="draw the Fig. E panels to FILE (PNG)")
+    sl.add_argument("--plot", metavar="FILE",
+                    help="draw the Fig. E panels to FILE, PNG (default: none)")
     sl.add_argument(
         "--save",
         metavar="FILE.nc",
-        help="write the fields, histories and case as NetCDF (xarray.open_dataset reads it)",
+        help="write the fields, histories and results as NetCDF with CF-1.10 metadata "
+        "(xarray.open_dataset reads it; default: no file)",
     )
     sl.add_argument(
         "--history-every",
         type=float,
         metavar="DT",
-        help="keep the fields every DT tau0 (default with --save: t_end/200)",
+        help="with --save: keep the fields every DT tau0, > 0 (default t_end/200)",
     )
+    material_arguments(sl)
     sl.set_defaults(func=cmd_slope)
+    declare(sl, Idle(("--history-every", "--density"), lambda a: not a.save,
+                     "without --save: it shapes the NetCDF file only"))  # fmt: skip
 
     sw = sub.add_parser("sweep", help="run many slope cases (CSV, TOML grid or preset)")
     sw.add_argument(
@@ -262,21 +269,26 @@ def add_commands(sub) -> None:
         help="a .csv or .toml file, or a preset: paper, paper-a1, "
         "paper-a2, shake (add -quick for a small version)",
     )
-    sw.add_argument("--preset", help="a preset by name (the same as giving it as source)")
+    sw.add_argument("--preset", default=None,
+                    help="a preset by name, the same as giving it as source (default: the "
+                         "source)")  # fmt: skip
     accuracy_argument(sw)
-    sw.add_argument("--out", required=True, help="output CSV (one row per finished case)")
-    sw.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
+    sw.add_argument("--out", required=True,
+                    help="output CSV, one row per finished case (required)")  # fmt: skip
+    sw.add_argument("--jobs", type=jobs_arg, default=None,
+                    help="processes, an integer >= 1 (default: all cores)")  # fmt: skip
     sw.add_argument("--resume", action="store_true", help="skip cases already in --out")
     sw.add_argument(
         "--parquet",
         metavar="FILE",
-        help="also write the results as Parquet (needs the 'parquet' extra: pyarrow)",
+        help="also write the results as Parquet, needs the 'parquet' extra: pyarrow "
+        "(default: CSV only)",
     )
     sw.add_argument(
         "--scheduler",
         metavar="ADDRESS",
-        help="run on this Dask distributed scheduler (e.g. tcp://host:8786; needs the "
-        "'cluster' extra; start workers with --nthreads 1)",
+        help="run on this Dask distributed scheduler, e.g. tcp://host:8786; needs the "
+        "'cluster' extra; start workers with --nthreads 1 (default: local processes)",
     )
     sw.add_argument(
         "--full-runs",
@@ -284,10 +296,13 @@ def add_commands(sub) -> None:
         help="integrate every case to t_end (default: stop once its observables settled)",
     )
     sw.set_defaults(func=cmd_sweep)
+    declare(sw, Idle(("--jobs",), lambda a: a.scheduler is not None,
+                     "with --scheduler: the cluster has its own workers"))  # fmt: skip
 
     cv = sub.add_parser("convergence", help="error against grid and wall time (the trade)")
     cv.add_argument("--json", action="store_true", help="print one JSON object")
-    cv.add_argument("--plot", metavar="FILE", help="draw error against cells and time (PNG)")
+    cv.add_argument("--plot", metavar="FILE",
+                    help="draw error against cells and time to FILE, PNG (default: none)")
     cv.add_argument(
         "--sample",
         action="store_true",
@@ -295,6 +310,8 @@ def add_commands(sub) -> None:
         "the box and check the default accuracy on 40 others (about 10 minutes)",
     )
     cv.set_defaults(func=cmd_convergence)
+    declare(cv, Idle(("--plot",), lambda a: a.sample,
+                     "with --sample: it measures the envelopes and draws nothing"))  # fmt: skip
 
     be = sub.add_parser("bench", help="the generated kernel against its peers (one run)")
     be.add_argument("--json", action="store_true", help="print one JSON object")
@@ -302,7 +319,8 @@ def add_commands(sub) -> None:
     be.set_defaults(func=cmd_bench)
 
     pa = sub.add_parser("paper", help="reproduce Fig. E, Fig. A1, Fig. A2 and compare")
-    pa.add_argument("--out", required=True, help="output folder")
+    pa.add_argument("--out", required=True, help="output folder, made if missing (required)")
     pa.add_argument("--quick", action="store_true", help="a small sweep for a first look")
-    pa.add_argument("--jobs", type=jobs_arg, default=None, help="processes (default: all cores)")
+    pa.add_argument("--jobs", type=jobs_arg, default=None,
+                    help="processes, an integer >= 1 (default: all cores)")  # fmt: skip
     pa.set_defaults(func=cmd_paper)

@@ -277,10 +277,15 @@ def load_cases(source: str, accuracy: float | None = None) -> list[SlopeCase]:
     if accuracy is not None:
         check_accuracy(accuracy)
     p = Path(source)
-    if p.suffix == ".csv":
-        return cases_from_csv(p, accuracy)
-    if p.suffix == ".toml":
-        return cases_from_toml(p, accuracy)
+    if p.suffix in (".csv", ".toml"):
+        read = cases_from_csv if p.suffix == ".csv" else cases_from_toml
+        cases = read(p, accuracy)
+        if accuracy is not None and [c.accuracy for c in cases] == [c.accuracy for c in
+                                                                     read(p, None)]:  # fmt: skip
+            raise NatmetricInputError(
+                f"accuracy does nothing for {p}: every case gives its cells or its own "
+                "accuracy", ("accuracy",))  # fmt: skip
+        return cases
     if p.exists():
         raise NatmetricInputError(f"{p}: expected a .csv or .toml file")
     return preset(source, accuracy)

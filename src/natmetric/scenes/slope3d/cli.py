@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from natmetric.errors import NatmetricInputError
 from natmetric.studies.figures import plot_target, save
+from natmetric.studies.flags import Idle, declare
 from natmetric.studies.layer import case_arguments, case_from
 
 
@@ -19,8 +19,6 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
 
     from natmetric.scenes.slope3d.flow import run_slope3d, table
 
-    if args.plot and not args.table:
-        raise NatmetricInputError("--plot draws the --table figure: add --table")
     if args.plot:
         plot_target(args.plot)
     if args.table:
@@ -39,8 +37,6 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
             for r in rows:
                 print(" ".join(f"{fmt(r[k]):>20}" for k in keys))
         return 0
-    if args.forcing is None or args.yield_ is None:
-        raise NatmetricInputError("--forcing and --yield are required (or use --table)")
     summary = run_slope3d(case_from(args)).summary()
     if args.json:
         print(json.dumps(summary))
@@ -53,9 +49,13 @@ def cmd_slope3d(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add ``slope3d`` to the command line's subparsers."""
     s3 = sub.add_parser("slope3d", help="the 3-D slope: residual normal-stress differences")
-    case_arguments(s3, required=False)
-    s3.set_defaults(h=2.0)
+    case_arguments(s3, defaults={"h": 2.0}, unless={"forcing": "--table", "yield_": "--table"})
     s3.add_argument("--table", action="store_true", help="sweep forcing and yield (figure data)")
     s3.add_argument("--json", action="store_true", help="print one JSON object (--table: a list)")
-    s3.add_argument("--plot", metavar="FILE", help="with --table: draw the figure to FILE")
+    s3.add_argument("--plot", metavar="FILE",
+                    help="with --table: draw the figure to FILE, PNG (default: none)")
     s3.set_defaults(func=cmd_slope3d)
+    declare(s3, Idle(("--forcing", "--yield"), lambda a: a.table,
+                     "with --table: the table runs its own forcings and yields"),
+            Idle(("--plot",), lambda a: not a.table,
+                 "without --table: it draws the table's figure (add --table)"))  # fmt: skip

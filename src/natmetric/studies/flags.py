@@ -1,0 +1,80 @@
+"""Flags that apply together: a command refuses a flag that would do nothing.
+
+A command declares, next to its flags, the situations in which some of them do
+nothing (:class:`Idle`: ``--forcing`` with ``--history rest``, ``--density``
+without ``--save``); the command line finds the flags typed (:func:`typed_flags`)
+and, before the command runs, :func:`refuse_idle` refuses any typed flag that would
+do nothing there, in one line naming it and why.  The rules are plain data on the
+command's parser (:func:`declare`), so a test can list every command's rules.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from natmetric.errors import NatmetricInputError
+
+
+@dataclass(frozen=True)
+class Idle:
+    """Flags that do nothing in a situation.
+
+    ``flags`` as typed (long forms, ``"--omega"``); ``when(args)`` is True in the
+    situation; ``why`` says it for the error, completing "FLAG does nothing ..."
+    (``"with --history rest: the layer never flowed"``)."""
+
+    flags: tuple[str, ...]
+    when: Callable[[argparse.Namespace], bool]
+    why: str
+
+
+def declare(parser: argparse.ArgumentParser, *rules: Idle) -> None:
+    """Attach the rules to a command's parser (checked by :func:`refuse_idle`)."""
+    known = {s for a in parser._actions for s in a.option_strings}
+    for rule in rules:
+        unknown = [f for f in rule.flags if f not in known]
+        if unknown:
+            raise ValueError(f"{parser.prog}: no flag {', '.join(unknown)}")
+    parser.set_defaults(idle_rules=(*(parser.get_default("idle_rules") or ()), *rules))
+
+
+def rules_of(parser: argparse.ArgumentParser) -> tuple[Idle, ...]:
+    """The rules declared on a command's parser."""
+    return tuple(parser.get_default("idle_rules") or ())
+
+
+def typed_flags(parser: argparse.ArgumentParser, argv: Sequence[str]) -> frozenset[str]:
+    """The flags typed on the command line for ``parser`` (each by its longest option
+    string; an unambiguous abbreviation, as argparse allows, counts as its flag)."""
+    longest = {}
+    for action in parser._actions:
+        for s in action.option_strings:
+            longest[s] = max(action.option_strings, key=len)
+    out = set()
+    for token in argv:
+        if not token.startswith("-") or token == "--" or token[1:2].isdigit():
+            continue
+        name = token.split("=", 1)[0]
+        if name in longest:
+            out.add(longest[name])
+            continue
+        matches = {longest[s] for s in longest if s.startswith("--") and s.startswith(name)}
+        if name.startswith("--") and len(matches) == 1:
+            out |= matches
+    return frozenset(out)
+
+
+def refuse_idle(args: argparse.Namespace, typed: Iterable[str]) -> None:
+    """A :class:`NatmetricInputError` for the first typed flag that does nothing here."""
+    typed = set(typed)
+    for rule in getattr(args, "idle_rules", ()) or ():
+        hit = [f for f in rule.flags if f in typed]
+        if hit and rule.when(args):
+            raise NatmetricInputError(f"{hit[0]} does nothing {rule.why}")
+
+
+def given(args: argparse.Namespace, flag: str) -> bool:
+    """Whether ``flag`` was typed (the command line records them as ``args.typed``)."""
+    return flag in (getattr(args, "typed", None) or ())
