@@ -14,16 +14,23 @@ from pathlib import Path
 from natmetric.scenes.slope.figures import fig_shake
 from natmetric.scenes.slope.sweep import preset, read_results, run_sweep
 
-ap = argparse.ArgumentParser()
-ap.add_argument("--quick", action="store_true")
-ap.add_argument("--out", default="docs/fig_shake.png")
-args = ap.parse_args()
-out = Path(args.out)
-table = out.with_suffix(".csv")
-run_sweep(preset("shake-quick" if args.quick else "shake"), table)
-rows = read_results(table)
-fig_shake(rows).savefig(out, dpi=110)
-for w in sorted({r["omega"] for r in rows}):
-    yielded = sorted(r["forcing"] for r in rows if r["omega"] == w and r["alpha_max_residual"] > 0)
-    print(f"omega = {w:g}: residual alpha from amplitude {yielded[0] if yielded else 'none'}")
-print(f"figure: {out}, table: {table}")
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="docs/fig_shake.png")
+    args = ap.parse_args()
+    out = Path(args.out)
+    table = out.with_suffix(".csv")
+    run_sweep(preset("shake-quick" if args.quick else "shake"), table)
+    rows = read_results(table)
+    fig_shake(rows).savefig(out, dpi=110)
+    for w in sorted({r["omega"] for r in rows}):
+        yielded = sorted(r["forcing"] for r in rows
+                         if r["omega"] == w and r["alpha_max_residual"] > 0)
+        print(f"omega = {w:g}: residual alpha from amplitude {yielded[0] if yielded else 'none'}")
+    print(f"figure: {out}, table: {table}")
+
+
+if __name__ == "__main__":  # the sweep's worker processes import this file
+    main()

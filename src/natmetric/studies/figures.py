@@ -84,3 +84,96 @@ def markers(ax, rows, x_of, y_of, cmap_name="viridis"):
             edgecolors=[color],
             linewidths=0.8,
         )
+
+
+def _drawn_texts(ax, renderer):
+    """The texts of an Axes that are drawn: title, axis labels, tick labels in view and
+    annotations."""
+    out = [ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label,
+           *ax.texts]  # fmt: skip
+    for axis in (ax.xaxis, ax.yaxis):
+        ticks = axis._update_ticks() if hasattr(axis, "_update_ticks") else []
+        for tick in ticks:
+            out += [tick.label1, tick.label2]
+    return [t for t in out if t.get_visible() and t.get_text().strip()]
+
+
+def _inside(points, box, pad: float = 1.0):
+    import numpy as np
+
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    return ((p[:, 0] > box.x0 + pad) & (p[:, 0] < box.x1 - pad)
+            & (p[:, 1] > box.y0 + pad) & (p[:, 1] < box.y1 - pad))  # fmt: skip
+
+
+def _line_points(line, clip, steps: int = 16):
+    """A data line's points in display units, each segment sampled ``steps`` times, those
+    inside the Axes ``clip`` box only (what is drawn)."""
+    import numpy as np
+
+    xy = np.asarray(line.get_xydata(), dtype=float)
+    xy = xy[np.isfinite(xy).all(axis=1)]
+    if line.get_linestyle() in ("None", "", " ") or len(xy) < 2:
+        pts = line.get_transform().transform(xy) if len(xy) else np.zeros((0, 2))
+    else:
+        d = line.get_transform().transform(xy)
+        f = np.linspace(0.0, 1.0, steps, endpoint=False)[:, None, None]
+        pts = (d[:-1] + f * (d[1:] - d[:-1])).reshape(-1, 2)
+        pts = np.vstack([pts, d[-1:]])
+    return pts[_inside(pts, clip, 0.0)]
+
+
+def layout_problems(fig) -> list[str]:
+    """What a reader would find wrong in a figure's layout, drawn as it is saved: text
+    outside the canvas (each Axes' tight bounding box against the figure's), a label
+    written in an Axes that runs past its frame, text or data under a legend (its own
+    entries excepted; reference lines across an Axes do not count).  An empty list:
+    nothing found."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.collections import PathCollection
+    from matplotlib.lines import Line2D
+
+    if not hasattr(fig.canvas, "get_renderer"):
+        FigureCanvasAgg(fig)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    W, H = fig.bbox.width, fig.bbox.height
+    out = []
+    for ax in fig.axes:
+        tb = ax.get_tightbbox(renderer)
+        if tb is not None and (tb.x0 < -1 or tb.y0 < -1 or tb.x1 > W + 1 or tb.y1 > H + 1):
+            label = ax.get_title() or ax.get_ylabel() or ax.get_xlabel() or "an Axes"
+            out.append(f"{label!r}: text runs past the canvas ({tb.x0:.0f}, {tb.y0:.0f}, "
+                       f"{tb.x1:.0f}, {tb.y1:.0f} of {W:.0f} x {H:.0f})")  # fmt: skip
+        for t in ax.texts:
+            box = t.get_window_extent(renderer)
+            if t.get_visible() and t.get_text().strip() and not (
+                    box.x0 >= ax.bbox.x0 - 1 and box.x1 <= ax.bbox.x1 + 1
+                    and box.y0 >= ax.bbox.y0 - 1 and box.y1 <= ax.bbox.y1 + 1):  # fmt: skip
+                out.append(f"the label {t.get_text()!r} runs past the frame of its Axes")
+    legends = [(ax, ax.get_legend()) for ax in fig.axes if ax.get_legend() is not None]
+    legends += [(None, leg) for leg in fig.legends]
+    for owner, legend in legends:
+        box = legend.get_window_extent(renderer)
+        own = set(legend.get_texts()) | {legend.get_title()}
+        for ax in fig.axes:
+            for t in _drawn_texts(ax, renderer):
+                if t not in own and t.get_window_extent(renderer).overlaps(box):
+                    out.append(f"the text {t.get_text()!r} lies under a legend")
+            same_place = owner is None or ax.bbox.bounds == owner.bbox.bounds
+            if not same_place:
+                continue
+            clip = ax.bbox
+            for line in ax.get_lines():
+                if not isinstance(line, Line2D) or line.get_transform() != ax.transData:
+                    continue  # a reference line across the Axes (axhline, axvline)
+                if _line_points(line, clip).size and _inside(_line_points(line, clip),
+                                                             box).any():  # fmt: skip
+                    name = line.get_label()
+                    out.append(f"the line {name!r} runs under a legend")
+            for coll in ax.collections:
+                if isinstance(coll, PathCollection) and len(coll.get_offsets()):
+                    pts = coll.get_offset_transform().transform(coll.get_offsets())
+                    if _inside(pts[_inside(pts, clip, 0.0)], box).any():
+                        out.append(f"the points {coll.get_label()!r} lie under a legend")
+    return list(dict.fromkeys(out))

@@ -18,8 +18,8 @@ def fig_h(results: list, ax=None):
         if r.x_nat is not None:
             ax.plot(r.theta[: turn + 1], r.x_nat[: turn + 1], "r-", lw=2, label="x_nat")
             ax.plot(r.theta[turn:], r.x_nat[turn:], "r--", lw=2)
-        ax.set_xlabel(r"$\theta$")
-        ax.set_ylabel("x")
+        ax.set_xlabel(r"tilt angle $\theta$ [rad]")
+        ax.set_ylabel("brick position x [m G/k]")
         ax.set_title(
             f"({'abc'[['coulomb', 'bingham', 'unified'].index(r.variant)]}) "
             f"{r.variant}: {r.slip_events} slips",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from natmetric.studies.figures import axes_for, colormap
@@ -14,93 +16,135 @@ def _unit(ds, name: str, si: bool) -> tuple[str, str]:
     return name, "S"
 
 
-def flow_curve(ds, ax=None):
-    """Steady shear stress against the shear rate (log-log), with the closed form of (*3)."""
+def _result(ds, name: str) -> float | None:
+    """A protocol's result (a 0-d variable), None where it is not known."""
+    if name not in ds:
+        return None
+    v = float(ds[name].values)
+    return v if np.isfinite(v) else None
+
+
+def flow_curve(ds, ax=None, data=()):
+    """Steady shear stress against the shear rate (log-log), with its closed form; ``data``:
+    measured flow curves (natmetric.scenes.rheo.data.Data, SI units) drawn beside the
+    model's curves in SI units (a Dataset with a material)."""
     fig, ax = axes_for(ax)
     si = "shear_rate_per_s" in ds.coords
     x = ds["shear_rate_per_s"].values if si else ds["shear_rate"].values
     s, unit = _unit(ds, "sigma", si)
     c, _ = _unit(ds, "sigma_closed_form", si)
-    ax.loglog(x, ds[s].values, "o", mfc="none", label="integrated to steady")
-    ax.loglog(x, ds[c].values, "k-", lw=1, label="closed form, (*3)")
+    for d in data if si else ():
+        ax.loglog(d.columns["shear_rate"], d.columns["stress"], "^", color="tab:red", ms=4,
+                  mfc="none", label=f"measured ({Path(d.source).name})")  # fmt: skip
+    ax.loglog(x, ds[s].values, "o", mfc="none", label="model, integrated to steady")
+    ax.loglog(x, ds[c].values, "k-", lw=1, label="model, steady state in closed form")
     ax.set_xlabel(f"shear rate [{'1/s' if si else '1/tau0'}]")
     ax.set_ylabel(f"shear stress [{unit}]")
     ax.set_title(f"steady flow curve, sigma_Y/S = {ds.attrs['yield']:g}", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left")
     return fig
 
 
 def time_series(ds, ax=None):
     """A transient protocol (startup, creep, relaxation, step strain): the shear stress
     and N1 against time, and the strain where the protocol records it."""
-    fig, ax = axes_for(ax, figsize=(6.0, 4.2))
+    fig, ax = axes_for(ax, figsize=(7.4, 4.2))
     t = ds["time"].values
-    ax.plot(t, ds["sigma"].values, color="k", label=r"$\sigma_{xz}/S$")
-    ax.plot(t, ds["n1"].values, color="tab:red", lw=0.8, label=r"$N_1/S$")
+    ax.plot(t, ds["sigma"].values, color="k", label="shear stress sigma_xz")
+    ax.plot(t, ds["n1"].values, color="tab:red", lw=0.8, label="first normal stress "
+            "difference N1")  # fmt: skip
     ax.set_xlabel(f"{ds['time'].attrs.get('long_name', 'time')} [tau0]")
     ax.set_ylabel("stress [S]")
+    handles = []
     if "strain" in ds and ds.attrs.get("protocol") == "creep":
         twin = ax.twinx()
-        twin.plot(t, ds["strain"].values, color="tab:blue", label="strain")
+        (line,) = twin.plot(t, ds["strain"].values, color="tab:blue", label="shear strain")
         twin.set_ylabel("shear strain [1]", color="tab:blue")
-    for key in ("closed_form_residual", "closed_form_stress"):
-        v = ds.attrs.get(key)
-        if isinstance(v, float):
-            ax.axhline(v, color="0.5", ls="--", lw=0.8, label=key.replace("_", " "))
+        handles.append(line)
+    words = {"closed_form_residual": "residual stress in closed form",
+             "closed_form_stress": "steady stress in closed form"}  # fmt: skip
+    for key, label in words.items():
+        v = _result(ds, key)
+        if v is not None:
+            ax.axhline(v, color="0.5", ls="--", lw=0.8, label=label)
     ax.set_title(f"{ds.attrs.get('protocol')}, sigma_Y/S = {ds.attrs['yield']:g}", fontsize=9)
-    ax.legend(fontsize=7)
+    own, labels = ax.get_legend_handles_labels()
+    ax.legend([*own, *handles], [*labels, *(h.get_label() for h in handles)], fontsize=7,
+              loc="upper left", bbox_to_anchor=(1.12 if handles else 1.02, 1.0),
+              borderaxespad=0.0)  # fmt: skip
     return fig
 
 
-def moduli(ds, ax=None):
+def moduli(ds, ax=None, data=()):
     """G' and G'' of the first harmonic (log-log) against the frequency (SAOS) or the
-    strain amplitude (LAOS, with I3/I1 and the crossover)."""
-    fig, ax = axes_for(ax)
+    strain amplitude (LAOS, with I3/I1, the crossover and the yield amplitude); ``data``:
+    measured sweeps (SI units) beside the model's curves in SI units."""
+    fig, ax = axes_for(ax, figsize=(7.4, 4.2))
     axis = "omega" if "omega" in ds.coords else "strain_amplitude"
-    x = ds[axis].values
     si = "G_storage_Pa" in ds
+    x = ds[axis].values
+    if axis == "omega" and si and "omega_per_s" in ds.coords:
+        x = ds["omega_per_s"].values
     g1, unit = _unit(ds, "G_storage", si)
     g2, _ = _unit(ds, "G_loss", si)
-    ax.loglog(x, np.abs(ds[g1].values), "o-", ms=3, label="G'")
+    column = "angular_frequency" if axis == "omega" else "strain_amplitude"
+    for d in data if si else ():
+        ax.loglog(d.columns[column], d.columns["G'"], "^", color="tab:red", ms=4, mfc="none",
+                  label=f"G' measured ({Path(d.source).name})")  # fmt: skip
+        pos = d.columns["G''"] > 0
+        ax.loglog(d.columns[column][pos], d.columns["G''"][pos], "v", color="tab:purple",
+                  ms=4, mfc="none", label="G'' measured")  # fmt: skip
+    ax.loglog(x, np.abs(ds[g1].values), "o-", ms=3, label="storage modulus G'")
     pos = ds[g2].values > 1e-6 * np.abs(ds[g1].values)  # G'' = 0 (to round-off) not drawn
-    ax.loglog(x[pos], ds[g2].values[pos], "s-", ms=3, label="G'' (where > 0)")
+    ax.loglog(x[pos], ds[g2].values[pos], "s-", ms=3, label="loss modulus G'' (where > 0)")
+    extra = []
     if axis == "strain_amplitude":
-        ax.axvline(ds.attrs["yield_amplitude"], color="0.5", ls=":", lw=0.8,
-                   label="elastic stress at yield")  # fmt: skip
-        cross = ds.attrs.get("crossover_amplitude")
-        if isinstance(cross, float):
+        ya = _result(ds, "yield_amplitude")
+        if ya is not None:
+            ax.axvline(ya, color="0.5", ls=":", lw=0.8,
+                       label="yield amplitude (elastic stress reaches yield)")  # fmt: skip
+        cross = _result(ds, "crossover_amplitude")
+        if cross is not None:
             ax.axvline(cross, color="k", ls="--", lw=0.8, label="crossover G' = G''")
         twin = ax.twinx()
-        twin.semilogx(x, ds["I3_I1"].values, color="0.6", lw=0.8)
-        twin.set_ylabel("I3/I1", color="0.5")
+        (line,) = twin.semilogx(x, ds["I3_I1"].values, color="0.6", lw=0.8,
+                                label="third over first harmonic I3/I1")  # fmt: skip
+        twin.set_ylabel("I3/I1 [1]", color="0.5")
+        extra.append(line)
     top = float(np.abs(ds[g1].values).max())
     shown = np.concatenate([np.abs(ds[g1].values), ds[g2].values[pos]])
     ax.set_ylim(max(1e-4 * top, 0.5 * float(shown.min())), 2 * top)  # not the rounding
-    ax.set_xlabel("angular frequency [1/tau0]" if axis == "omega" else "strain amplitude [1]")
+    if axis == "omega":
+        ax.set_xlabel(f"angular frequency [{'rad/s' if si else '1/tau0'}]")
+    else:
+        ax.set_xlabel("strain amplitude [1]")
     ax.set_ylabel(f"modulus [{unit}]")
     y = ds.attrs["yield"]
     title = (f"frequency sweep at amplitude {ds.attrs['amplitude']:.3g}" if axis == "omega"
              else f"amplitude sweep at omega = {ds.attrs['omega']:g}/tau0")  # fmt: skip
     ax.set_title(f"{title}, sigma_Y/S = {y:g}", fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
+    own, labels = ax.get_legend_handles_labels()
+    ax.legend([*own, *extra], [*labels, *(h.get_label() for h in extra)], fontsize=7,
+              loc="upper left", bbox_to_anchor=(1.12 if extra else 1.02, 1.0),
+              borderaxespad=0.0)  # fmt: skip
     return fig
 
 
 def lissajous(cycles: list, ax=None):
     """Lissajous-Bowditch curves: stress against strain and against strain rate, one per
     oscillation Dataset in ``cycles`` (natmetric.scenes.rheo.flow.oscillation)."""
-    fig, axes = axes_for(ax, 1, 2, figsize=(10, 4.2))
+    fig, axes = axes_for(ax, 1, 2, figsize=(11, 4.2))
     cmap = colormap("viridis")
     for k, ds in enumerate(cycles):
         c = cmap(k / max(1, len(cycles) - 1))
-        label = f"amplitude {ds.attrs['amplitude']:.3g}"
+        label = f"strain amplitude {ds.attrs['amplitude']:.3g}"
         axes[0].plot(ds["strain"].values, ds["sigma"].values, color=c, label=label)
-        axes[1].plot(ds["strain_rate"].values, ds["sigma"].values, color=c)
+        axes[1].plot(ds["strain_rate"].values, ds["sigma"].values, color=c, label=label)
     axes[0].set_xlabel("shear strain [1]")
     axes[1].set_xlabel("shear rate [1/tau0]")
     for a in axes:
         a.set_ylabel("shear stress [S]")
-    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     return fig
 
 

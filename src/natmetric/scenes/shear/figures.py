@@ -29,9 +29,9 @@ def fig_shear(stress_runs: list, rate_runs: list, ax=None):
     )
     y = stress_runs[0].yield_
     s = np.linspace(0, max(r.stress for r in stress_runs), 100)
-    ax.plot(s, np.maximum(0, s - y), "r--", lw=1, label="Bingham: (sigma - sigma_Y)/eta_p")
-    ax.set_xlabel(r"shear stress $\sigma_{xz}/S$")
-    ax.set_ylabel(r"shear rate $\dot\gamma\,\tau_0$")
+    ax.plot(s, np.maximum(0, s - y), "r--", lw=1, label="Bingham's law, (sigma - sigma_Y)/eta_p")
+    ax.set_xlabel(r"shear stress $\sigma_{xz}$ [S]")
+    ax.set_ylabel(r"shear rate $\dot\gamma$ [1/$\tau_0$]")
     ax.set_title(f"simple shear, sigma_Y/S = {y:g}", fontsize=9)
     ax.legend(fontsize=7)
     return fig

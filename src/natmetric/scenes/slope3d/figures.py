@@ -23,12 +23,12 @@ def fig_3d(rows: list[dict], ax=None):
         axes[1].plot(x, [r["alpha2_wall_residual"] / y**2 for r in sel], "^:", color=c,
                      label=f"2-D, sigma_Y/S = {y:g}")  # fmt: skip
     axes[0].axhline(0, color="0.6", lw=0.6)
-    axes[0].set_ylabel(r"residual $(\sigma_{xx}-\sigma_{yy})/S\;(S/\sigma_Y)^2$ at the wall")
+    axes[0].set_ylabel(r"residual $(\sigma_{xx}-\sigma_{yy})\,S/\sigma_Y^2$ at the wall [1]")
     axes[0].set_title("N1 (circles); N2 = (sigma_yy - sigma_zz)/S (crosses) is 0", fontsize=8)
-    axes[1].set_ylabel(r"residual $\alpha$ at the wall $\;(S/\sigma_Y)^2$")
+    axes[1].set_ylabel(r"residual $\alpha\,(S/\sigma_Y)^2$ at the wall [1]")
     axes[1].set_title("alpha3 = -log b_zz (3-D) against alpha (2-D)", fontsize=8)
     for ax in axes:
-        ax.set_xlabel(r"$\rho G_x H / \sigma_Y$")
+        ax.set_xlabel(r"forcing over yield stress $\rho G_x H / \sigma_Y$ [1]")
         ax.axvline(1.0, color="0.8", lw=0.6)
         ax.legend(fontsize=6)
     return fig

@@ -1,0 +1,167 @@
+"""The figures the documentation shows: every one in the gallery with the command that
+draws it, each drawn with a clean layout, and every timing of the pages the measured one.
+
+The gallery test runs each figure's command again: its quick variant where the full
+one takes long (the paper's sweep as ``--quick``, the crack maps as ``--quick``, the
+3-D table on a short run, the fit on the flow curve alone, the shaken layer's quick
+preset), the command itself where it is quick, and ``--help`` for the convergence
+study, whose figure is checked on a small study instead.  Every figure a command
+draws goes through :func:`natmetric.studies.figures.layout_problems`: no text outside
+the canvas or past its Axes' frame, none and no data under a legend.  The check is
+shown to fail on figures made to overlap.
+"""
+
+import importlib.util
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+from natmetric.studies.figures import layout_problems
+
+ROOT = Path(__file__).parent.parent.parent
+spec = importlib.util.spec_from_file_location("timings", ROOT / "tools/timings.py")
+timings = importlib.util.module_from_spec(spec)
+sys.modules["timings"] = timings  # a dataclass looks its module up
+spec.loader.exec_module(timings)
+IMAGE = re.compile(r"!\[[^\]]*\]\((?:\.\./|docs/)?(fig_[\w.-]+\.png)\)")
+
+
+def _shown_figures() -> set[str]:
+    pages = [ROOT / "README.md", *(ROOT / "docs").rglob("*.md")]
+    return {m for p in pages if p.name != "gallery.md" for m in IMAGE.findall(p.read_text())}
+
+
+def test_every_figure_the_pages_show_is_in_the_gallery_with_its_command():
+    in_gallery = {fig for _, fig, _ in timings.GALLERY}
+    assert _shown_figures() <= in_gallery
+    for _, fig, name in timings.GALLERY:
+        command = timings.COMMANDS[name]
+        assert (ROOT / "docs" / fig).exists(), fig
+        assert fig in {Path(f).name for f in command.figures} or any(
+            fig in a for a in command.argv), f"{name} does not draw {fig}"  # fmt: skip
+
+
+def test_every_timing_of_the_pages_is_the_measured_one():
+    assert timings.problems() == []
+
+
+#: a timing written by hand: a number of seconds outside the markers
+BY_HAND = re.compile(r"\b(about|in|takes?|took)\s+\d+(\.\d+)?\s*(s|seconds)\b|\d+-second")
+
+
+def test_no_timing_is_written_by_hand():
+    hits = []
+    for page in timings.PAGES:
+        text = timings.MARKER.sub("", page.read_text(encoding="utf-8"))
+        hits += [f"{page.name}: {m.group(0)}" for m in BY_HAND.finditer(text)]
+    assert not hits, hits
+
+
+def test_the_timing_check_catches_a_stale_number(tmp_path, monkeypatch):
+    page = tmp_path / "page.md"
+    page.write_text("The fit takes <!-- time:fit -->1.0 s<!-- /time -->.\n")
+    monkeypatch.setattr(timings, "PAGES", (page,))
+    monkeypatch.setattr(timings, "GALLERY_PAGE", ROOT / "docs/gallery.md")
+    found = timings.problems()
+    assert len(found) == 1 and "fit says '1.0 s'" in found[0]
+
+
+class Drawn:
+    """The figures saved while a command runs (Figure.savefig recorded)."""
+
+    def __init__(self, monkeypatch):
+        self.figures: list[tuple[str, Figure]] = []
+        save = Figure.savefig
+
+        def record(fig, path, *args, **kwargs):
+            self.figures.append((str(path), fig))
+            return save(fig, path, *args, **kwargs)
+
+        monkeypatch.setattr(Figure, "savefig", record)
+
+
+QUICK = sorted({name for _, _, name in timings.GALLERY if timings.COMMANDS[name].quick != ()})
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", QUICK)
+def test_each_gallery_command_draws_its_figures_with_a_clean_layout(name, tmp_path, monkeypatch,
+                                                                    capsys):  # fmt: skip
+    from natmetric.cli import main
+
+    command = timings.COMMANDS[name]
+    argv = command.quick or command.argv
+    args = [a.format(out=tmp_path, fit="") for a in argv]
+    drawn = Drawn(monkeypatch)
+    monkeypatch.chdir(ROOT)
+    if args[0] == "python":  # the shaken layer's script: its figure again from its table
+        done = subprocess.run([sys.executable, *args[1:]], cwd=ROOT, capture_output=True,
+                              text=True, timeout=600)  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        from natmetric.scenes.slope.figures import fig_shake
+        from natmetric.scenes.slope.sweep import read_results
+
+        fig_shake(read_results(tmp_path / "fig_shake.csv")).savefig(tmp_path / "fig_shake.png")
+    else:
+        assert main(args[1:]) in (0, 3)  # 3: fit's verdict on data the model did not make
+    capsys.readouterr()
+    figures = {Path(f).name for f in command.figures} | {
+        Path(a).name for a in args if a.endswith(".png")}  # fmt: skip
+    assert {Path(p).name for p, _ in drawn.figures} >= figures - {"fig_shake.csv"}
+    for path, fig in drawn.figures:
+        assert layout_problems(fig) == [], path
+
+
+def test_the_commands_checked_by_their_help_still_parse():
+    for name in sorted({n for _, _, n in timings.GALLERY if timings.COMMANDS[n].quick == ()}):
+        argv = timings.COMMANDS[name].argv
+        done = subprocess.run([sys.executable, "-m", "natmetric", argv[1], "--help"],
+                              capture_output=True, text=True, timeout=120)  # fmt: skip
+        assert done.returncode == 0 and argv[1] in done.stdout
+
+
+def test_the_convergence_figure_has_a_clean_layout():
+    from natmetric.scenes.slope.convergence import study
+    from natmetric.scenes.slope.figures import fig_convergence
+
+    assert layout_problems(fig_convergence(study(cells=(10, 20), ref_cells=40))) == []
+
+
+def test_the_layout_check_fails_on_figures_made_to_overlap():
+    x = np.linspace(0, 1, 50)
+    fig = Figure(figsize=(4, 3), layout="tight")
+    ax = fig.subplots()
+    ax.plot(x, x, label="data")
+    ax.legend(loc="center")
+    assert any("runs under a legend" in p for p in layout_problems(fig))
+
+    fig = Figure(figsize=(4, 3), layout="tight")
+    ax = fig.subplots()
+    ax.plot(x, x)
+    ax.annotate("4e+02", (1.0, 0.5), xytext=(4, 0), textcoords="offset points")
+    assert any("runs past the frame" in p for p in layout_problems(fig))
+
+    fig = Figure(figsize=(4, 3))  # no layout engine: a long label leaves the canvas
+    ax = fig.subplots()
+    ax.plot(x, x)
+    ax.set_ylabel("a label far too long to fit beside the axes of this small figure " * 3)
+    ax.set_xlabel("x", labelpad=200)
+    assert any("past the canvas" in p for p in layout_problems(fig))
+
+    fig = Figure(figsize=(4, 3), layout="tight")
+    ax = fig.subplots()
+    ax.plot(x[:5], x[:5], label="a short line")
+    ax.set_xlim(0, 1)
+    ax.legend(loc="lower left")
+    ax.text(0.02, 0.04, "a note under the legend", transform=ax.transAxes)
+    assert any("lies under a legend" in p for p in layout_problems(fig))
+    clean = Figure(figsize=(4, 3), layout="tight")
+    ax = clean.subplots()
+    ax.plot(x, x, label="data")
+    ax.legend(loc="upper left")
+    assert layout_problems(clean) == []
