@@ -226,7 +226,7 @@ def case_arguments(p, defaults=None, unless=None) -> None:
     for flag, dest, key in (("--h", "h", "h"), ("--forcing", "forcing", "forcing"),
                             ("--yield", "yield_", "yield")):  # fmt: skip
         param = PARAMS[key]
-        text = f"{param.doc}, {param.units}, {_range(param.valid)}"
+        text = f"{param.doc} ({param.units}), {_range(param.valid)}"
         if dest in defaults:
             text += f" (default {defaults[dest]:g})"
         elif dest in unless:
@@ -239,7 +239,7 @@ def case_arguments(p, defaults=None, unless=None) -> None:
     for flag, key in (("--t-star", "t_star"), ("--t-end", "t_end")):
         param = PARAMS[key]
         p.add_argument(flag, type=float, default=param.default,
-                       help=f"{param.doc}, {param.units}, {_range(param.valid)} (default "
+                       help=f"{param.doc} ({param.units}), {_range(param.valid)} (default "
                             f"{param.default:g}; t_end >= t_star)")  # fmt: skip
     p.add_argument(
         "--cells",
