@@ -48,6 +48,7 @@ nav:
       - Other scenes: guide/other-scenes.md
       - Speed and accuracy: guide/accuracy.md
       - What the derivations check: guide/verify.md
+  - Gallery: gallery.md
   - Symbols and units: glossary.md
   - API reference: api.md
   - For developers: developers.md

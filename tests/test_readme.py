@@ -40,3 +40,24 @@ def test_the_write_your_own_scene_example_runs_as_written():
     status, regime, n1 = out.getvalue().split()
     assert (status, regime) == ("ok", "steady")
     assert n1.startswith("0.8287")
+
+
+def test_the_examples_of_every_scene_field_run_and_print_what_they_say():
+    """The column (schedule=, depth=, boundary=, initial=, ...), the imposed stress (held=,
+    SOLVED) and the drying (contraction=) of the scene guide run as written, and the
+    guide's examples give every field of a Scene."""
+    import dataclasses
+
+    import natmetric as nm
+
+    guide = (ROOT / "docs/guide/scenes.md").read_text()
+    text = guide.split("## Every field of a Scene", 1)[1]
+    code = "\n".join(re.findall(r"```python\n(.*?)```", text, re.S)[:2])
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(code, "scenes.md", "exec"), {})
+    said = [ln.split("# ", 1)[1] for ln in code.splitlines() if ln.startswith("print(")]
+    assert out.getvalue().splitlines() == said
+    every = "\n".join(re.findall(r"```python\n(.*?)```", guide, re.S))
+    missing = [f.name for f in dataclasses.fields(nm.Scene) if f"{f.name}=" not in every]
+    assert not missing, missing
