@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).parent.parent
 README = ROOT / "README.md"
 
@@ -42,6 +44,7 @@ def test_the_write_your_own_scene_example_runs_as_written():
     assert n1.startswith("0.8287")
 
 
+@pytest.mark.slow
 def test_the_examples_of_every_scene_field_run_and_print_what_they_say():
     """The column (schedule=, depth=, boundary=, initial=, ...), the imposed stress (held=,
     SOLVED) and the drying (contraction=) of the scene guide run as written, and the

@@ -250,7 +250,11 @@ def write() -> None:
         new = _filled(text, times)
         if new != text:
             page.write_text(new, encoding="utf-8")
-            print(f"wrote {page.relative_to(ROOT)}")
+            print(f"wrote {_name(page)}")
+
+
+def _name(page: Path) -> str:
+    return str(page.relative_to(ROOT)) if page.is_relative_to(ROOT) else page.name
 
 
 def problems() -> list[str]:
@@ -264,10 +268,10 @@ def problems() -> list[str]:
             try:
                 want = say(m["key"], times)
             except KeyError as exc:
-                out.append(f"{page.relative_to(ROOT)}: {exc}")
+                out.append(f"{_name(page)}: {exc}")
                 continue
             if m["text"] != want:
-                out.append(f"{page.relative_to(ROOT)}: {m['key']} says {m['text']!r}, "
+                out.append(f"{_name(page)}: {m['key']} says {m['text']!r}, "
                            f"measured {want!r}")  # fmt: skip
     return out
 

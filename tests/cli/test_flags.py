@@ -191,6 +191,7 @@ def test_a_flag_that_does_nothing_is_refused_in_one_line(command, flag, argv, wo
     assert set(work.iterdir()) == before  # nothing written
 
 
+@pytest.mark.slow
 def test_the_same_flags_do_something_where_they_apply(tmp_path, capsys):
     """The rule looks at the situation: --history-every shapes a saved file, --cfl steers
     a column, --mu-s the unified brick."""

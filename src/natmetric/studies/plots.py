@@ -3,7 +3,7 @@
 Each function draws on ``ax`` when given (so it composes with a user's own
 figures) or on a new Figure that belongs to no pyplot state, and returns the
 Figure; none switches the backend.  Labels come from the variables' long_name
-and units.
+and units (the model unit of a model quantity, its ``scale``).
 """
 
 from __future__ import annotations
@@ -15,9 +15,11 @@ from natmetric.studies.figures import axes_for, colormap
 
 
 def _label(var) -> str:
+    """An axis label: the long_name and the units, the model unit (``scale``) for a
+    model quantity, [1] for a pure number."""
     name = var.attrs.get("long_name", var.name)
-    units = var.attrs.get("units", "")
-    return f"{name} [{units}]" if units and units != "1" else str(name)
+    units = var.attrs.get("scale") or var.attrs.get("units") or "1"
+    return f"{name} [{units}]"
 
 
 def _variable(ds, name: str):
