@@ -103,5 +103,6 @@ class Param:
     def describe(self) -> str:
         """One line for a command's help: the meaning, the range with units and the default."""
         units = "" if self.units in ("-", "1", "") else f" ({self.units})"
-        valid = f", {self.valid.strip()}" if self.valid else ""
+        where = self.valid.strip()
+        valid = f", {'in ' if where[:1] in '[(' else ''}{where}" if where else ""
         return f"{self.doc or 'a parameter'}{units}{valid}; default {self.default:g}"

@@ -268,7 +268,7 @@ def unwritable(tmp_path) -> Path:
      ["crack-map", "--quick", "--strength", "0.3", "--dry-rate", "0.01", "--out", "m.csv"]],
     ids=["slope", "rheo", "rheo laos", "crack-map"],
 )  # fmt: skip
-def test_a_plot_into_an_unwritable_folder_is_refused_before_the_run(
+def test_a_plot_into_an_unwritable_directory_is_refused_before_the_run(
     argv, unwritable, tmp_path, capsys, monkeypatch
 ):
     monkeypatch.chdir(tmp_path)

@@ -35,7 +35,7 @@ def test_a_case_is_stored_once_and_an_error_is_replaced_by_its_result(tmp_path):
         assert db.execute("SELECT COUNT(*) FROM cases").fetchone() == (1,)
 
 
-def test_a_second_writer_is_refused_and_the_lock_goes_with_its_holder(tmp_path):
+def test_a_second_writer_is_refused_and_the_lock_goes_with_its_process(tmp_path):
     path = tmp_path / "s.sqlite"
     first = SweepStore(path)
     first.lock()

@@ -10,22 +10,10 @@ RATES = np.logspace(-2, 2, 20)
 TRUE = {"Bingham": (12.0, 0.8), "Herschel-Bulkley": (30.0, 5.0, 0.5), "Casson": (8.0, 0.3)}
 
 
-def _spring_slider(r: float, n: int = 4000) -> complex:
-    """G* of a spring (G = 1) in series with a slider yielding at strain 1, driven at the
-    amplitude r: an independent step-by-step computation of the element."""
-    phase = np.linspace(0, 4 * np.pi, 2 * n, endpoint=False)
-    strain, stress, plastic = r * np.sin(phase), np.zeros(2 * n), 0.0
-    for k, g in enumerate(strain):
-        plastic = min(max(plastic, g - 1.0), g + 1.0)
-        stress[k] = g - plastic
-    w = np.exp(-1j * phase[n:])
-    return np.sum(stress[n:] * w) / np.sum(strain[n:] * w)
-
-
-def test_the_elastic_perfectly_plastic_moduli_are_those_of_a_spring_and_a_slider():
+def test_the_elastic_perfectly_plastic_moduli_are_those_of_a_spring_and_a_slider(spring_slider):
     for r in (0.5, 1.0, 1.5, 3.11, 8.0):
         g1, g2 = epp_moduli(1.0, 1.0, np.array([r]))
-        ref = _spring_slider(r)
+        ref = spring_slider(r)
         assert g1[0] == pytest.approx(ref.real, abs=2e-4) and g2[0] == pytest.approx(
             ref.imag, abs=2e-4
         )

@@ -60,6 +60,7 @@ from natmetric.studies.units import (
     UNITS_OF,
     Material,
     MaterialFit,
+    fit_object,
 )
 
 __all__ = ["Data", "Diagnostics", "FitResult", "fit", "predict_data", "read_data", "read_fit",
@@ -643,10 +644,4 @@ def _row(name: str, params: dict, per_set: dict, k: int) -> dict:
 def read_fit(path: str | Path) -> FitResult:
     """A fit file (``natmetric fit --json > fit.json``), checked: the same
     :class:`FitResult` the fit returned, without its data."""
-    try:
-        obj = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
-        raise NatmetricInputError(f"{path}: not a fit file ({exc})", ("fit",)) from None
-    if not isinstance(obj, dict):
-        raise NatmetricInputError(f"{path}: not a fit file (not a JSON object)", ("fit",))
-    return FitResult.from_summary(obj, str(path))
+    return FitResult.from_summary(fit_object(path), str(path))
