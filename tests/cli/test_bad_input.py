@@ -62,6 +62,10 @@ REFUSED = {
     ),
     "18 verify jobs": (["verify", "--jobs", "0"], "--jobs"),
     "18 paper jobs": (["paper", "--out", "p", "--jobs", "-3"], "--jobs"),
+    "19 save empty": (["rheo", "startup", "--save", ""], "--save: an empty value"),
+    "19 slope save blank": ([*S, "--save", " "], "--save: an empty value"),
+    "19 run save empty": (["run", "shear", "--t-end", "5", "--save", ""], "--save: an empty"),
+    "19 paper out empty": (["paper", "--out", ""], "--out: an empty value"),
 }
 
 

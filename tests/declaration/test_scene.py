@@ -122,6 +122,17 @@ def test_a_symbol_named_with_code_never_runs_and_undeclared_symbols_are_refused(
     assert not canary.exists()
 
 
+def test_units_name_an_observable_and_a_model_unit():
+    b = sp.Matrix(2, 2, lambda i, j: sp.Symbol(f"b{'xz'[min(i, j)]}{'xz'[max(i, j)]}"))
+    scene = _scene(observables={"n1": b[0, 0] - b[1, 1]}, units={"n1": "S"})
+    assert scene.model_units() == {"n1": "S"}
+    with pytest.raises(NatmetricInputError, match=r"units names 'n2', which is not an "
+                                                  r"observable; observables: n1"):  # fmt: skip
+        _scene(observables={"n1": b[0, 0]}, units={"n2": "S"})
+    with pytest.raises(NatmetricInputError, match=r"units of n1 must be one of 1, S, tau0"):
+        _scene(observables={"n1": b[0, 0]}, units={"n1": "Pa"})
+
+
 def test_an_observable_that_divides_by_zero_is_refused_by_name():
     with pytest.raises(NatmetricInputError, match=r"observable bad = .*not finite"):
         nm.derive(_scene(observables={"bad": "b[0,0]/0"}))

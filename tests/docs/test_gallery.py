@@ -51,7 +51,8 @@ def test_every_timing_of_the_pages_is_the_measured_one():
 
 
 #: a timing written by hand: a number of seconds outside the markers
-BY_HAND = re.compile(r"\b(about|in|takes?|took)\s+\d+(\.\d+)?\s*(s|seconds)\b|\d+-second")
+BY_HAND = re.compile(r"\b(about|in|takes?|took)\s+\d+(\.\d+)?\s*(s|seconds)\b|\d+-second"
+                     r"|\b\d+(\.\d+)?\s+to\s+\d+(\.\d+)?\s*s\b")
 
 
 def test_no_timing_is_written_by_hand():
@@ -166,4 +167,51 @@ def test_the_layout_check_fails_on_figures_made_to_overlap():
     ax = clean.subplots()
     ax.plot(x, x, label="data")
     ax.legend(loc="upper left")
+    assert layout_problems(clean) == []
+
+
+def _one(**kw):
+    fig = Figure(figsize=(4, 3), layout="tight", **kw)
+    return fig, fig.subplots()
+
+
+@pytest.mark.parametrize("draw,words", [
+    (lambda ax, x: ax.fill_between(x, 0, 1, label="a band"), "shapes 'a band' lie under"),
+    (lambda ax, x: ax.imshow(np.outer(x, x)), "lies under a legend"),
+    (lambda ax, x: ax.errorbar([0.5], [0.5], yerr=[0.4], fmt="none"), "lie under a legend"),
+    (lambda ax, x: ax.vlines([0.5], 0.1, 0.9, label="marks"), "shapes 'marks' lie under"),
+    (lambda ax, x: ax.text(0.3, 0.3, "a note right on the line", fontsize=14),
+     "lies on the line"),
+    (lambda ax, x: (ax.text(0.5, 0.1, "first note"), ax.text(0.52, 0.1, "second note")),
+     "the texts 'first note' and 'second note' overlap"),
+], ids=["fill", "image", "error bars", "vlines", "label on a line", "text on text"])  # fmt: skip
+def test_the_layout_check_sees_shapes_images_and_texts_that_collide(draw, words):
+    x = np.linspace(0, 1, 50)
+    fig, ax = _one()
+    ax.plot(x, x, label="data") if "note" in words or "line" in words else ax.plot(
+        [0, 0.05], [0, 0.05], label="a corner")  # fmt: skip
+    draw(ax, x)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    if "note" not in words and "line" not in words:
+        ax.legend(loc="center")
+    assert any(words in p for p in layout_problems(fig)), layout_problems(fig)
+
+
+def test_the_layout_check_sees_axes_over_axes_and_labels_over_the_next_axes():
+    x = np.linspace(0, 1, 50)
+    fig = Figure(figsize=(4, 3))
+    a, b = fig.add_axes([0.15, 0.15, 0.6, 0.6]), fig.add_axes([0.35, 0.35, 0.6, 0.6])
+    a.plot(x, x)
+    b.plot(x, x)
+    assert any("overlap" in p and "Axes" in p for p in layout_problems(fig))
+    fig = Figure(figsize=(6, 3))
+    for ax in fig.subplots(1, 2, gridspec_kw={"wspace": 0.02, "left": 0.2}):
+        ax.plot(x * 1e5, x * 1e5)
+    assert any(p.startswith("the texts") for p in layout_problems(fig))
+    clean = Figure(figsize=(6, 3), layout="tight")
+    a, b = clean.subplots(1, 2)
+    a.plot(x, x)
+    b.plot(x, x)
+    b.twinx().plot(x, 1 - x)
     assert layout_problems(clean) == []

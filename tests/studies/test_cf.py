@@ -171,6 +171,26 @@ def test_a_declared_scene_saved_passes_the_cf_check(tmp_path, fit_file, capsys, 
     assert np.allclose(ds["time_s"], ds["time"] * MATERIAL["eta_p"] / MATERIAL["S"])
 
 
+@pytest.mark.parametrize("spec,argv,name,factor", [
+    ("drying", ["--set", "dry_rate=0.01", "--t-end", "5"], "sigma_xx", MATERIAL["S"]),
+    ("shear_stress", ["--t-end", "20"], "rate", MATERIAL["S"] / MATERIAL["eta_p"]),
+], ids=["drying's stresses", "the creep's rate"])  # fmt: skip
+def test_an_observable_in_its_declared_units_gets_its_si_form(tmp_path, fit_file, capsys, spec,
+                                                               argv, name, factor):
+    """Scene.units: the drying's in-plane stresses are in S and the creep's rate in
+    1/tau0, so a saved run carries them in Pa and 1/s (without the declaration they
+    were pure numbers with no SI form)."""
+    path = _save(tmp_path, ["run", spec, *argv, "--fit", str(fit_file)])
+    capsys.readouterr()
+    assert cf_errors(path) == []
+    ds = xr.open_dataset(path)
+    si = next(n for n in ds.data_vars if n.startswith(f"{name}_") and n != f"{name}_final"
+              and "final" not in n)  # fmt: skip
+    assert ds[name].attrs["units"] == "1" and ds[name].attrs["scale"] in ("S", "1/tau0")
+    assert np.allclose(ds[si], ds[name] * factor)
+    assert f"{name}_final" in ds and ds[f"{name}_final"].attrs["scale"] == ds[name].attrs["scale"]
+
+
 def test_the_check_catches_each_mistake(tmp_path):
     ds = xr.Dataset(
         {"sigma": (("time",), [0.1, math.nan], {"long_name": "shear stress (sigma)",

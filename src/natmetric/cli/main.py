@@ -242,9 +242,9 @@ def build_parser() -> argparse.ArgumentParser:
                          "column scenes only)")  # fmt: skip
     ru.add_argument("--json", action="store_true", help="print one JSON object")
     ru.add_argument("--save", metavar="FILE.nc",
-                    help="write the run as NetCDF with CF-1.10 metadata (default: no "
-                         "file)")  # fmt: skip
-    material_arguments(ru)
+                    help="write the run as NetCDF with CF-1.10 metadata (an existing "
+                         "FILE is replaced whole; default: no file)")  # fmt: skip
+    material_arguments(ru, yield_flag="--set yield=...")
     ru.set_defaults(func=cmd_run)
     declare(ru, Idle(("--cells", "--cfl"), _is_homogeneous,
                      "for a homogeneous scene: it has no column"),
@@ -301,7 +301,7 @@ def configure_logging(verbosity: int) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from natmetric.studies.flags import refuse_idle, typed_flags
+    from natmetric.studies.flags import refuse_empty, refuse_idle, typed_flags
 
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
@@ -312,6 +312,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     configure_logging(args.verbose - args.quiet if args.verbose or args.quiet else 0)
     try:
         args.typed = typed_flags(args.command_parser, argv)
+        refuse_empty(args.command_parser, args)  # --save "" and the like
         refuse_idle(args, args.typed)  # a flag that would do nothing here
         return args.func(args)
     except NatmetricInputError as exc:  # bad input: exit 2, one line, nothing written

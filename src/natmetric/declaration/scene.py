@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from natmetric.errors import NatmetricInputError
-from natmetric.params import Param
+from natmetric.params import MODEL_UNITS, Param
 from natmetric.symbolic.constitutive import Bingham
 from natmetric.symbolic.geometry import CARTESIAN_NAMES, T
 from natmetric.symbolic.safe_input import parse_expression, reject_strings
@@ -257,6 +257,12 @@ class Scene:
     observables:
         {name: formula} in the state variables, b[i, j], the velocities and the
         parameters.
+    units:
+        {observable: its model unit}, one of natmetric.params.MODEL_UNITS (``"S"``
+        for a stress, ``"1/tau0"`` for a rate, ...): what a saved run's metadata says
+        and what gives the observable its SI form when a material is given.  An
+        observable not named here is a pure number (``"1"``); velocities are l0/tau0
+        and solved drive rates 1/tau0 without being named.
     """
 
     name: str
@@ -277,6 +283,7 @@ class Scene:
     held: Mapping[str, str] = field(default_factory=dict)
     doc: str = ""
     contraction: str = ""
+    units: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", self.name or ""):
@@ -376,6 +383,14 @@ class Scene:
         for k in self.initial:
             check_name(k, f"{where}: initial value")
         fields = variables | velocities | b_names | params | solved
+        for k, u in self.units.items():
+            if k not in self.observables:
+                raise NatmetricInputError(
+                    f"{where}: units names {k!r}, which is not an observable; "
+                    f"observables: {', '.join(self.observables) or 'none'}")
+            if u not in MODEL_UNITS:
+                raise NatmetricInputError(
+                    f"{where}: units of {k} must be one of {', '.join(MODEL_UNITS)}, got {u!r}")
         for k, v in self.observables.items():
             check_symbols(v, fields, f"{where}: observable {k}")
         for bc in self.boundary:
@@ -391,6 +406,18 @@ class Scene:
             eps = sp.Symbol("eps", positive=True)
             check_symbols(self.plasticity.nu(eps, self.symbols()), params | {"eps"},
                           f"{where}: the plasticity law")  # fmt: skip
+
+    def model_units(self) -> dict[str, str]:
+        """The model unit of each of the scene's own names that is not a pure number:
+        the declared ``units`` of observables, l0/tau0 for the velocities and 1/tau0 for
+        the solved drive rates (d<function>_dt)."""
+        from sympy.core.function import AppliedUndef
+
+        out = dict.fromkeys(self.velocities.values(), "l0/tau0")
+        out.update({f"d{h.func.__name__}_dt": "1/tau0" for f, v in self.drive.items()
+                    if v is SOLVED for h in sp.sympify(f).atoms(AppliedUndef)})  # fmt: skip
+        out.update({k: u for k, u in self.units.items() if u != "1"})
+        return out
 
     @property
     def n_d(self) -> int:

@@ -75,6 +75,20 @@ def refuse_idle(args: argparse.Namespace, typed: Iterable[str]) -> None:
             raise NatmetricInputError(f"{hit[0]} does nothing {rule.why}")
 
 
+def refuse_empty(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """A :class:`NatmetricInputError` for the first option given an empty text
+    (``--save ""``): no natmetric option means anything by it, and a file named "" would
+    otherwise be silently not written."""
+    for action in parser._actions:
+        if not action.option_strings:
+            continue
+        value = getattr(args, action.dest, None)
+        values = value if isinstance(value, list | tuple) else [value]
+        if any(isinstance(v, str) and not v.strip() for v in values):
+            raise NatmetricInputError(f"{max(action.option_strings, key=len)}: an empty "
+                                      "value; give one or leave the option out")  # fmt: skip
+
+
 def given(args: argparse.Namespace, flag: str) -> bool:
     """Whether ``flag`` was typed (the command line records them as ``args.typed``)."""
     return flag in (getattr(args, "typed", None) or ())

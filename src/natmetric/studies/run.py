@@ -108,6 +108,9 @@ class SceneRun:
     message: str = ""
     #: the declared observables at every sample: [sample] or [sample, node]
     series: dict = field(default_factory=dict, repr=False)
+    #: the model unit of the scene's own names that are not pure numbers
+    #: (natmetric.Scene.model_units), for a saved run's metadata and its SI form
+    units: dict[str, str] = field(default_factory=dict, repr=False)
 
     def to_dataset(self, material=None, density: float | None = None):
         """The run as an :class:`xarray.Dataset` (CF-1.10 metadata).
@@ -130,6 +133,7 @@ class SceneRun:
             scene, the natmetric version and the declaration's sha256 as attributes.
         """
         from natmetric.studies.dataset import (
+            FIELD_INFO,
             column_dataset,
             finish,
             info,
@@ -153,6 +157,12 @@ class SceneRun:
                 continue
             dims = ("time",) if self.cells is None else ("time", "zeta")
             ds[name] = (dims, np.asarray(series, dtype=float), info(name))
+        for name in ds.variables:  # the scene's own names in the units it declares
+            base = name.removesuffix("_final")
+            if base in self.units and base not in FIELD_INFO:
+                at_end = ", at the end of the run" if name != base else ""
+                known = {name: (f"{base.replace('_', ' ')}{at_end}", self.units[base])}
+                ds[name].attrs.update(info(name, known))
         return finish(ds, material, density)
 
     def summary(self) -> dict:
@@ -301,7 +311,8 @@ def run(
     vals = scene.values(params)
     if t_end is None:
         if "t_end" not in vals:
-            raise NatmetricInputError(f"scene {scene.name}: give t_end (the scene has no t_end)")
+            raise NatmetricInputError(f"scene {scene.name}: give t_end; the scene declares "
+                                     "no end time of its own", ("t_end",))
         t_end = vals["t_end"]
     t_end = check_number("t_end", t_end, "(0, 1e6]", "tau0")
     kernel = _kernel(scene, vals, spec_text, committed)
@@ -386,7 +397,7 @@ def _run_ode(scene: Scene, kernel: Kernel, vals: dict, t_end: float) -> SceneRun
         out = k.observables_numpy(*q, *p[0])
         obs = {n: float(np.asarray(v)) for n, v in out.items()}
     invalid = not_positive_definite(k, ok.T, times, p[0])
-    return SceneRun(scene=scene.name, params=vals,
+    return SceneRun(scene=scene.name, params=vals, units=scene.model_units(),
                     status="not-positive-definite" if invalid else STATUS[status],
                     regime="invalid" if invalid else found.regime, t_end=t_end, dt=dt,
                     steps=int(done), blow_up_at=found.at,
@@ -463,7 +474,7 @@ def _run_column(scene: Scene, kernel: Kernel, vals: dict, t_end: float, grid: Gr
     invalid = not_positive_definite(k, samples, times, p[0], zeta)
     obs = _column_observables(k, final if status == OK and not invalid else None, samples,
                               times, p[0], t_off)  # fmt: skip
-    return SceneRun(scene=scene.name, params=vals,
+    return SceneRun(scene=scene.name, params=vals, units=scene.model_units(),
                     status="not-positive-definite" if invalid else STATUS[status],
                     regime="invalid" if invalid else found.regime, t_end=t_end, dt=dt,
                     steps=int(done), blow_up_at=found.at, observables=obs,

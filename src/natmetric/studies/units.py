@@ -179,13 +179,14 @@ def read_material(path: str | Path) -> MaterialFit:
     return MaterialFit.from_json(fit_object(path), str(path))
 
 
-def material_arguments(p, lengths: bool = True) -> None:
-    """The flags of a command whose results can also be given in SI units: ``--fit`` (a
-    fit's material) and, where lengths need it, ``--density``."""
+def material_arguments(p, lengths: bool = True, yield_flag: str = "--yield") -> None:
+    """The flags of a command whose saved results can also be given in SI units:
+    ``--fit`` (a fit's material) and, where lengths need it, ``--density``;
+    ``yield_flag``: how the command is otherwise given sigma_Y/S."""
     p.add_argument("--fit", metavar="FIT.json", default=None,
                    help="a fit's material (natmetric fit --json): sigma_Y/S is the fit's, "
-                        "and the results come in SI units too (default: model units only; "
-                        "not with --yield)")  # fmt: skip
+                        "and the --save file holds every result in SI units too (default: "
+                        f"model units only; not with {yield_flag})")  # fmt: skip
     if lengths:
         p.add_argument("--density", type=float, metavar="RHO", default=None,
                        help="the paste's density, kg/m^3, > 0, with --fit: lengths and "

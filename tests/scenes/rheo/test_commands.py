@@ -1,10 +1,14 @@
 """natmetric.scenes.rheo.cli: one subcommand per protocol with its own flags, and fit's
 exit status."""
 
+from pathlib import Path
+
 import pytest
 
 from natmetric.cli import main
 from natmetric.cli.main import build_parser
+
+ROOT = Path(__file__).parents[3]
 
 
 def _help(args, capsys) -> str:
@@ -89,3 +93,24 @@ def test_predict_from_a_fit_at_the_ceiling_refuses_unless_accepted_then_says_wha
     said = capsys.readouterr()
     assert "drawn log-uniform" in said.out
     assert "these conclusions depend on parameters the data do not determine: " in said.err
+
+
+def test_laos_draws_a_fits_amplitude_sweep_only_at_its_own_frequency(tmp_path, caplog):
+    """The worked example's amplitude sweep is measured at 10 rad/s: a LAOS run at
+    omega = 1/tau0 (99 rad/s for its material) does not draw it beside its moduli (it
+    says why and which --omega would), and the run at 10 rad/s does."""
+    import json
+
+    from natmetric.scenes.rheo.cli import _fit_data
+
+    sweep = "examples/rheometer/sweep.csv"
+    path = tmp_path / "fit.json"
+    tau0 = 0.0101
+    path.write_text(json.dumps({
+        "parameters": {"S": 100.0, "sigma_Y": 30.0, "eta_p": 100.0 * tau0},
+        "uncertainties": {"S": 0.2, "sigma_Y": 0.07, "eta_p": 0.007},
+        "data": [str(ROOT / sweep)]}))  # fmt: skip
+    assert _fit_data(str(path), "laos", 1.0, tau0) == []
+    assert "not drawn: measured at 10 rad/s, the run at 99.01 rad/s (--omega 0.101" in caplog.text
+    drawn = _fit_data(str(path), "laos", 10 * tau0, tau0)
+    assert [d.source for d in drawn] == [str(ROOT / sweep)]

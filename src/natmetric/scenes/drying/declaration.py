@@ -59,6 +59,7 @@ def scene() -> Scene:
             "sigma_yy": b[1, 1] - b[2, 2],
             "sigma_xy": b[0, 1],
         },
+        units={"sigma_xx": "S", "sigma_yy": "S", "sigma_xy": "S"},
         doc="a layer drying on a substrate: the natural metric contracts isotropically",
     )
 

@@ -130,11 +130,15 @@ DRAWS = {"flow-curve": ("flow-curve", "shear_rate"), "saos": ("oscillation", "an
          "laos": ("oscillation", "strain_amplitude")}  # fmt: skip
 
 
-def _fit_data(fit_path: str, protocol: str) -> list:
+def _fit_data(fit_path: str, protocol: str, omega: float | None = None,
+              tau0: float = 1.0) -> list:
     """The data sets of a fit file that the protocol's figure draws (its own kind), read
     from where the fit was made or beside the fit file; a file no longer there is said
-    in a warning and left out."""
+    in a warning and left out, and so is an amplitude sweep measured at another
+    frequency than the run's ``omega`` (1/tau0, tau0 in s): its moduli are not the run's."""
     from pathlib import Path
+
+    import numpy as np
 
     from natmetric.scenes.rheo.data import read_any
     from natmetric.scenes.rheo.fit import read_fit
@@ -152,7 +156,16 @@ def _fit_data(fit_path: str, protocol: str) -> list:
         except NatmetricInputError as exc:
             LOG.warning("the fit's data %s are not drawn: %s", source, exc)
             continue
-        out += [d for d in sets if d.kind == kind and d.axis == axis]
+        for d in (d for d in sets if d.kind == kind and d.axis == axis):
+            measured = d.columns.get("angular_frequency")
+            if omega is not None and measured is not None and len(measured):
+                at, run_at = float(np.median(measured)), omega / tau0
+                if abs(at - run_at) > 0.05 * run_at:
+                    LOG.warning("the fit's data %s are not drawn: measured at %.4g rad/s, "
+                                "the run at %.4g rad/s (--omega %.4g runs at theirs)",
+                                source, at, run_at, at * tau0)  # fmt: skip
+                    continue
+            out.append(d)
     return out
 
 
@@ -191,7 +204,8 @@ def cmd_rheo(args: argparse.Namespace) -> int:
         ya = float(ds["yield_amplitude"])
         extra = [f.oscillation(a, args.omega, y)[1] for a in (0.5 * ya, 2 * ya, 8 * ya)]
     if args.plot:
-        data = _fit_data(args.fit, p) if material is not None else []
+        omega = args.omega if p == "laos" else None
+        data = _fit_data(args.fit, p, omega, material.tau0) if material is not None else []
         save(draw(ds, data=data) if data else draw(ds), args.plot)
         if extra:
             save(figures.lissajous(extra), lissajous)
@@ -332,8 +346,8 @@ def add_commands(sub) -> None:
                             "model units only; not with --yield)")  # fmt: skip
         p.add_argument("--json", action="store_true", help="print one JSON object")
         p.add_argument("--save", metavar="FILE.nc",
-                       help="write the Dataset as NetCDF with CF-1.10 metadata (default: "
-                            "no file)")  # fmt: skip
+                       help="write the Dataset as NetCDF with CF-1.10 metadata (an "
+                            "existing FILE is replaced whole; default: no file)")  # fmt: skip
         p.add_argument("--plot", metavar="FILE",
                        help="draw the protocol's figure to FILE, PNG (default: none)")
         _quiet(p)

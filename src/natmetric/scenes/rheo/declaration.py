@@ -91,6 +91,7 @@ def stress_scene() -> Scene:
         SOLVED,
         {"stress": STRESS},
         held={"bxz": "stress"},
+        units={"rate": "1/tau0"},
         observables={"rate": "dgamma_dt"},
         doc="3-D simple shear at an imposed shear stress: the creep",
     )

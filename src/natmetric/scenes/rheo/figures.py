@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import cycle
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,10 @@ def _result(ds, name: str) -> float | None:
     return v if np.isfinite(v) else None
 
 
+#: the markers of measured data, one per data file (the colour says the quantity)
+MARKERS = ("^", "v", "D", "P", "X", "*")
+
+
 def flow_curve(ds, ax=None, data=()):
     """Steady shear stress against the shear rate (log-log), with its closed form; ``data``:
     measured flow curves (natmetric.scenes.rheo.data.Data, SI units) drawn beside the
@@ -33,8 +38,8 @@ def flow_curve(ds, ax=None, data=()):
     x = ds["shear_rate_per_s"].values if si else ds["shear_rate"].values
     s, unit = _unit(ds, "sigma", si)
     c, _ = _unit(ds, "sigma_closed_form", si)
-    for d in data if si else ():
-        ax.loglog(d.columns["shear_rate"], d.columns["stress"], "^", color="tab:red", ms=4,
+    for d, marker in zip(data if si else (), cycle(MARKERS)):
+        ax.loglog(d.columns["shear_rate"], d.columns["stress"], marker, color="tab:red", ms=4,
                   mfc="none", label=f"measured ({Path(d.source).name})")  # fmt: skip
     ax.loglog(x, ds[s].values, "o", mfc="none", label="model, integrated to steady")
     ax.loglog(x, ds[c].values, "k-", lw=1, label="model, steady state in closed form")
@@ -88,12 +93,13 @@ def moduli(ds, ax=None, data=()):
     g1, unit = _unit(ds, "G_storage", si)
     g2, _ = _unit(ds, "G_loss", si)
     column = "angular_frequency" if axis == "omega" else "strain_amplitude"
-    for d in data if si else ():
-        ax.loglog(d.columns[column], d.columns["G'"], "^", color="tab:red", ms=4, mfc="none",
-                  label=f"G' measured ({Path(d.source).name})")  # fmt: skip
+    for d, marker in zip(data if si else (), cycle(MARKERS)):
+        name = Path(d.source).name
+        ax.loglog(d.columns[column], d.columns["G'"], marker, color="tab:red", ms=4,
+                  mfc="none", label=f"G' measured ({name})")  # fmt: skip
         pos = d.columns["G''"] > 0
-        ax.loglog(d.columns[column][pos], d.columns["G''"][pos], "v", color="tab:purple",
-                  ms=4, mfc="none", label="G'' measured")  # fmt: skip
+        ax.loglog(d.columns[column][pos], d.columns["G''"][pos], marker, color="tab:purple",
+                  ms=4, mfc="none", label=f"G'' measured ({name})")  # fmt: skip
     ax.loglog(x, np.abs(ds[g1].values), "o-", ms=3, label="storage modulus G'")
     pos = ds[g2].values > 1e-6 * np.abs(ds[g1].values)  # G'' = 0 (to round-off) not drawn
     ax.loglog(x[pos], ds[g2].values[pos], "s-", ms=3, label="loss modulus G'' (where > 0)")

@@ -50,6 +50,7 @@ def stress_scene() -> Scene:
         SOLVED,
         {"stress": STRESS},
         held={"sigma": "stress"},
+        units={"rate": "1/tau0"},
         observables={"rate": "dgamma_dt", "alpha": "alpha"},
         doc="simple shear at an imposed stress: the shear rate it settles to",
     )

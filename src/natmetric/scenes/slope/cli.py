@@ -254,7 +254,8 @@ def add_commands(sub) -> None:
         "--save",
         metavar="FILE.nc",
         help="write the fields, histories and results as NetCDF with CF-1.10 metadata "
-        "(xarray.open_dataset reads it; default: no file)",
+        "(xarray.open_dataset reads it; an existing FILE is replaced whole, once the "
+        "run is done; default: no file)",
     )
     sl.add_argument(
         "--history-every",

@@ -136,6 +136,8 @@ def fig_shake(rows: list[dict], ax=None):
 def fig_convergence(points: list, ax=None):
     """Error against cells and against wall time, one line per (regime, observable) of
     a convergence study (natmetric.scenes.slope.convergence.study).  Returns the Figure."""
+    from matplotlib.ticker import LogLocator
+
     fig, (ax_n, ax_t) = axes_for(ax, 1, 2, figsize=(11, 5.2))
     keys = list(dict.fromkeys((p.regime, p.observable) for p in points))
     for key in keys:
@@ -155,6 +157,8 @@ def fig_convergence(points: list, ax=None):
     for ax in (ax_n, ax_t):
         ax.set_ylabel("relative error [1]")
         ax.grid(True, which="both", alpha=0.3)
+        # within a decade a log axis labels every minor tick, and 3e-4 meets 4e-4
+        ax.xaxis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
     ax_n.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.15), ncol=3,
                 borderaxespad=0.0)  # fmt: skip
     return fig
