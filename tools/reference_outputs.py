@@ -70,7 +70,8 @@ CASES: dict[str, tuple[str, ...]] = {
 }
 # fmt: on
 #: timing fields, exempt from the comparison (JSON keys and CSV columns)
-TIMING = {"wall_seconds", "seconds", "elapsed", "fit_seconds"}
+#: (a sweep's row digests cover its wall_seconds, so they change with the timing too)
+TIMING = {"wall_seconds", "seconds", "elapsed", "fit_seconds", "row_sha256"}
 #: the files compared: the outputs, CSV and JSON files (figures and stores are not)
 TEXT = {".out", ".rc", ".csv", ".json"}
 #: seconds in text reports ("in 28.7 s", "12.3 s wall")
