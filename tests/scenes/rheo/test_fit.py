@@ -246,12 +246,24 @@ def test_the_fit_file_has_no_nan_or_infinity_and_reads_back_as_the_same_result(h
 
 
 def test_a_few_points_without_a_noise_level_are_said_to_be_untestable():
-    few = Data("flow-curve", "few", {"shear_rate": np.array([0.1, 1.0, 10.0]),
-                                     "stress": np.array([30.0, 45.0, 40.0])})  # fmt: skip
+    few = Data("flow-curve", "few", {"shear_rate": np.array([0.1, 1.0, 10.0, 100.0]),
+                                     "stress": np.array([30.0, 45.0, 40.0, 60.0])})  # fmt: skip
     r = fit(few)
     assert r.diagnostics.verdict.startswith("too few points to tell whether the model describes")
     assert any("give the noise level" in f for f in r.diagnostics.flags)
     assert fit(few, noise=0.01).diagnostics.misfit
+    three = Data("flow-curve", "three", {k: v[:3] for k, v in few.columns.items()})
+    assert fit(three, noise=0.01).diagnostics.misfit  # the noise level makes three testable
+
+
+def test_as_many_points_as_parameters_without_a_noise_level_are_refused():
+    """Three points for three parameters fit exactly: the uncertainties came out as 0.0
+    and the fit as identified, exit 0.  Now refused by name, unless the noise is given."""
+    exact = Data("flow-curve", "exact", {"shear_rate": np.array([0.1, 1.0, 10.0]),
+                                         "stress": np.array([30.5, 31.2, 38.0])})  # fmt: skip
+    words = r"3 point\(s\) for 3 parameters.*give at least 4, or 3 with the noise level"
+    with pytest.raises(NatmetricInputError, match=words):
+        fit(exact)
 
 
 FLOW = Path(__file__).resolve().parents[3] / "examples" / "rheometer" / "flow.csv"
@@ -330,3 +342,71 @@ def test_the_fit_uncertainties_are_in_the_parameters_units(noise_pair):
         assert ten.uncertainties[p] == pytest.approx(10 * one.uncertainties[p], rel=0.02)
         assert ten.uncertainties[p] == pytest.approx(
             ten.parameters[p] * ten.relative_uncertainties[p], rel=1e-12)  # fmt: skip
+
+
+def _model_flow_curve(noise: float, seed: int = 3) -> Data:
+    """A flow curve the model made (S = 100 Pa, sigma_Y = 30 Pa, eta_p = 1 Pa s), with
+    relative Gaussian noise."""
+    from natmetric.scenes.rheo.flow import steady_stresses
+
+    m = Material(S=100.0, sigma_Y=30.0, eta_p=1.0)
+    rates = np.logspace(0, 4, 20)
+    s = steady_stresses(rates * m.tau0, m.sigma_Y / m.S) * m.S
+    s *= 1 + noise * np.random.default_rng(seed).standard_normal(rates.size)
+    return Data("flow-curve", "made", {"shear_rate": rates, "stress": s})
+
+
+def test_an_outlier_in_data_the_model_made_is_found_by_its_row():
+    """One point 15 % off in 1 % data inflated the noise estimate and passed as "residuals
+    at the noise level"; now its row is named and the verdict is a misfit."""
+    clean = _model_flow_curve(0.01)
+    assert not fit(clean).diagnostics.misfit
+    rogue = Data("flow-curve", "rogue", {k: v.copy() for k, v in clean.columns.items()})
+    rogue.columns["stress"][11] *= 1.15
+    d = fit(rogue).diagnostics
+    assert d.misfit and "outliers" in d.verdict
+    assert d.sets["rogue"].outliers == (("stress", 12),)
+    assert any("stress row 12" in f for f in d.flags)
+
+
+def test_values_no_rheometer_gives_are_refused_before_the_fit():
+    """Rates near 1e300 or stresses near 1e-298 made the fit raise from its linear
+    algebra; now they are refused by name with the row."""
+    made = _model_flow_curve(0.01)
+    for column, value in (("shear_rate", 1e298), ("stress", 3e-299), ("stress", 1e300)):
+        bad = Data("flow-curve", "bad", {k: v.copy() for k, v in made.columns.items()})
+        bad.columns[column][0] = value
+        with pytest.raises(NatmetricInputError, match=rf"{column} = .* in data row 1 is outside"):
+            fit(bad)
+
+
+def test_a_utf16_export_is_read_and_one_without_its_mark_refused(tmp_path):
+    text = FLOW.read_text()
+    marked = tmp_path / "utf16.csv"
+    marked.write_text(text, encoding="utf-16")
+    assert read_data(marked).columns["stress"].tolist() == read_data(FLOW).columns[
+        "stress"].tolist()  # fmt: skip
+    bare = tmp_path / "bare.csv"
+    bare.write_bytes(text.encode("utf-16-le"))
+    with pytest.raises(NatmetricInputError, match=r"NUL bytes.*save it as UTF-8"):
+        read_data(bare)
+
+
+def test_the_steady_stress_of_a_rate_within_rounding_of_yield_is_the_yield_stress():
+    """At sigma_Y/S = 4e-8 the rate at the yield stress is 1.9e-9 (rounding), not 0: a
+    smaller rate gave brentq a bracket without a sign change (ValueError)."""
+    from natmetric.scenes.rheo.flow import steady_stress
+
+    y = 4e-8
+    assert steady_stress(1e-12, y) == shear_yield_stress(y)
+    assert steady_stress(1e-3, y) > shear_yield_stress(y)
+
+
+def test_a_fit_past_its_time_budget_stops_unconverged_and_says_so():
+    """An amplitude sweep the model is slow on ran for more than 15 minutes; a fit now
+    stops at its budget at the best point so far, not converged, and says so."""
+    r = fit(FLOW, max_seconds=1e-9)
+    assert not r.converged and "time budget" in r.message and "not a fit" in r.message
+    assert all(np.isfinite(v) for v in r.parameters.values())
+    with pytest.raises(NatmetricInputError, match="max_seconds"):
+        fit(FLOW, max_seconds=0)

@@ -41,6 +41,10 @@ UNITS: dict[str, dict[str, float]] = {
 #: data set measures (it must vary: constant data determine nothing)
 POSITIVE = ("shear_rate", "stress", "strain_amplitude", "angular_frequency")
 MEASURED = {"flow-curve": "stress", "oscillation": "G'"}
+#: the magnitudes (SI) a rheometer's rates, stresses, amplitudes, frequencies and G' lie
+#: far inside; beyond them a value is a unit slip or a corrupt row, and the fit's
+#: arithmetic would overflow
+PLAUSIBLE = (1e-12, 1e12)
 #: the most rows a data set may have (a rheometer's sweep has tens to hundreds)
 MAX_ROWS = 100_000
 _HEADER = re.compile(r"^\s*(?P<name>[^\[\]]+?)\s*\[(?P<unit>[^\[\]]*)\]\s*$")
@@ -101,6 +105,14 @@ def check_data(data: Data) -> Data:
                 f"{data.source}: {name} must be > 0, got {v[k]:g} in data row {k + 1}",
                 ("data",),
             )
+    lo, hi = PLAUSIBLE
+    for name in (*POSITIVE, "G'"):
+        v = data.columns.get(name)
+        if v is not None and ((np.abs(v) < lo) | (np.abs(v) > hi)).any():
+            k = int(np.argmax((np.abs(v) < lo) | (np.abs(v) > hi)))
+            raise NatmetricInputError(
+                f"{data.source}: {name} = {v[k]:g} (SI) in data row {k + 1} is outside "
+                f"[{lo:g}, {hi:g}]: a unit slip or a corrupt row?", ("data",))  # fmt: skip
     measured = data.columns.get(MEASURED.get(data.kind, ""))
     if measured is not None and n > 1 and np.ptp(measured) == 0:
         raise NatmetricInputError(
@@ -117,7 +129,8 @@ def _kind(path, names) -> str:
         return "oscillation"
     raise NatmetricInputError(
         f"{path}: give shear_rate and stress (a flow curve), or strain_amplitude, G', G'' "
-        f"and angular_frequency or frequency (an oscillation); found {', '.join(names)}",
+        f"and angular_frequency or frequency (an oscillation); found "
+        f"{', '.join(names) if names else 'no column names'}",
         ("data",),
     )
 
@@ -182,9 +195,16 @@ def read_data(path: str | Path) -> Data:
 
 def _text(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8-sig")
+        raw = path.read_bytes()
+        if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):  # a UTF-16 export
+            return raw.decode("utf-16")
+        if b"\x00" in raw:
+            raise NatmetricInputError(f"{path}: holds NUL bytes, so it is binary or UTF-16 "
+                                      "without a byte-order mark; save it as UTF-8 text",
+                                      ("data",))  # fmt: skip
+        return raw.decode("utf-8-sig")
     except UnicodeDecodeError:  # instruments often write Windows code pages
-        return path.read_text(encoding="cp1252", errors="replace")
+        return raw.decode("cp1252", errors="replace")
     except OSError as exc:
         raise NatmetricInputError(f"{path}: cannot read it ({exc})", ("data",)) from None
 

@@ -16,6 +16,9 @@ model and for the standard ones alike, so that their misfits compare.
   autocorrelation (one-sided: neighbours alike).  A column is systematic when either
   p-value is below ALPHA/2.  Residuals below 1e-6 are ties (a model that is exact
   there, G'' = 0 below yield) and are left out.
+* Outliers: per measured column, Rosner's generalised ESD test (Grubbs' test repeated,
+  at most a tenth of the points) at the level ALPHA: a rogue point inflates the noise
+  estimate and pulls the fit.
 * Excess: the residuals' mean square against the noise level's, a chi-square test
   (noise given) or an F test (noise estimated), p below ALPHA.
 * Information criteria: -2 ln L = N ln(2 pi RSS/N) + N for Gaussian residuals of one
@@ -38,6 +41,10 @@ ALPHA = 0.01
 TIE = 1e-6
 #: the column's largest over which a point's own size sets its residual's scale
 FLOOR = 0.01
+#: outliers: Rosner's generalised ESD test (Technometrics 25, 165, 1983; Grubbs' test
+#: repeated) at the level ALPHA, for up to a tenth of a column's points, in a column of at
+#: least OUTLIER_POINTS points
+OUTLIER_POINTS = 8
 
 
 def scale_of(values: np.ndarray) -> np.ndarray:
@@ -182,6 +189,8 @@ class SetCheck:
     structure: dict  # column -> {"runs", "expected_runs", "runs_p", "lag1", "lag1_p"}
     systematic: bool
     excess: bool
+    #: (column, data row from 1) of each outlier (see OUTLIER)
+    outliers: tuple[tuple[str, int], ...] = ()
 
     def to_dict(self) -> dict:
         return {"kind": self.kind, "points": self.points, "rms": self.rms,
@@ -189,7 +198,8 @@ class SetCheck:
                 "noise_source": self.noise.source,
                 "rms_over_noise": (self.rms / self.noise.level if self.noise.level else None),
                 "excess_p": self.excess_p, "structure": self.structure,
-                "systematic": self.systematic, "excess": self.excess}  # fmt: skip
+                "systematic": self.systematic, "excess": self.excess,
+                "outliers": [{"column": c, "row": k} for c, k in self.outliers]}  # fmt: skip
 
 
 def check_set(data: Data, r: np.ndarray, share: float, noise: Noise) -> SetCheck:
@@ -198,8 +208,9 @@ def check_set(data: Data, r: np.ndarray, share: float, noise: Noise) -> SetCheck
     from scipy.special import chdtrc, fdtrc
 
     order = np.argsort(data.columns[data.axis], kind="stable")
-    structure, systematic = {}, False
+    structure, systematic, outliers = {}, False, []
     for i, name in enumerate(measured(data)):
+        outliers += [(name, k) for k in outlier_rows(r[i * data.size : (i + 1) * data.size])]
         col = r[i * data.size : (i + 1) * data.size][order]
         runs, expected, p_runs = runs_test(col)
         rho, p_lag = lag1(col)
@@ -216,7 +227,34 @@ def check_set(data: Data, r: np.ndarray, share: float, noise: Noise) -> SetCheck
     excess = excess_p is not None and excess_p < ALPHA
     return SetCheck(kind=data.kind, points=data.size, rms=float(np.sqrt(np.mean(r**2))),
                     noise=noise, excess_p=excess_p, structure=structure,
-                    systematic=bool(systematic), excess=bool(excess))  # fmt: skip
+                    systematic=bool(systematic), excess=bool(excess),
+                    outliers=tuple(outliers))  # fmt: skip
+
+
+def outlier_rows(r: np.ndarray, alpha: float = ALPHA) -> list[int]:
+    """The data rows (from 1) of one column's residuals ``r`` that Rosner's generalised
+    ESD test finds to be outliers at the level ``alpha`` (at most a tenth of the points;
+    ties, exact points, left out); a column of fewer than OUTLIER_POINTS points has none."""
+    from scipy.stats import t as student
+
+    live = np.flatnonzero(np.abs(r) >= TIE)
+    n = live.size
+    if n < OUTLIER_POINTS:
+        return []
+    rest, found, count = list(live), [], 0
+    for i in range(1, max(1, n // 10) + 1):
+        x = r[rest]
+        sd = float(np.std(x, ddof=1))
+        if sd <= 0:
+            break
+        j = int(np.argmax(np.abs(x - x.mean())))
+        p = 1 - alpha / (2 * (n - i + 1))
+        q = float(student.ppf(p, n - i - 1))
+        lam = (n - i) * q / math.sqrt((n - i - 1 + q * q) * (n - i + 1))
+        found.append(rest.pop(j))
+        if abs(x[j] - x.mean()) / sd > lam:
+            count = i
+    return sorted(int(k) + 1 for k in found[:count])
 
 
 def information(rss: float, n: int, k: int) -> dict[str, float]:

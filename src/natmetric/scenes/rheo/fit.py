@@ -38,8 +38,10 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.windows import finite_json
+from natmetric.params import check_number
 from natmetric.scenes.rheo.data import Data, check_data, read_any, read_data, write_data
 from natmetric.scenes.rheo.diagnostics import (
+    ALPHA,
     SetCheck,
     check_set,
     information,
@@ -136,9 +138,9 @@ class Diagnostics:
 
     @property
     def misfit(self) -> bool:
-        """The model does not describe the data: systematic residuals or residuals above
-        the noise in a data set."""
-        return any(c.systematic or c.excess for c in self.sets.values())
+        """The model does not describe the data: systematic residuals, outliers or
+        residuals above the noise in a data set."""
+        return any(c.systematic or c.excess or c.outliers for c in self.sets.values())
 
     def to_dict(self) -> dict:
         return {"good": self.good, "misfit": self.misfit, "verdict": self.verdict,
@@ -163,6 +165,10 @@ def _diagnose(sets: list[Data], r_sets: list[np.ndarray], status: dict[str, str]
                 f"where {s['expected_runs']:.1f} are expected, p = {s['runs_p']:.2g}; "
                 f"lag-1 autocorrelation {s['lag1']:+.2f}, p = {s['lag1_p']:.2g})"
             )
+        if c.outliers:
+            rows = ", ".join(f"{col} row {k}" for col, k in c.outliers)
+            flags.append(f"{d.source}: outliers ({rows}): residuals the others' scatter "
+                         f"does not explain (generalised ESD test, p < {ALPHA})")  # fmt: skip
         if c.excess:
             flags.append(
                 f"{d.source}: the residuals exceed the noise (rms {100 * c.rms:.2g} % "
@@ -183,8 +189,8 @@ def _diagnose(sets: list[Data], r_sets: list[np.ndarray], status: dict[str, str]
             )
         else:
             flags.append(f"{p} is unidentified by the data")
-    misfit = any(c.systematic or c.excess for c in checks.values())
-    bad_sets = [k for k, c in checks.items() if c.systematic or c.excess]
+    misfit = any(c.systematic or c.excess or c.outliers for c in checks.values())
+    bad_sets = [k for k, c in checks.items() if c.systematic or c.excess or c.outliers]
     # without a noise level and with few points neither test can find anything
     blind = [k for k, c in checks.items() if c.noise.level is None and c.points < FEW]
     for k in blind:
@@ -196,6 +202,9 @@ def _diagnose(sets: list[Data], r_sets: list[np.ndarray], status: dict[str, str]
             + ", ".join(k for k in bad_sets if checks[k].systematic)
             + ")"
         )
+    elif any(checks[k].outliers for k in bad_sets):
+        verdict = ("the model does not describe these data (outliers in "
+                   + ", ".join(k for k in bad_sets if checks[k].outliers) + ")")  # fmt: skip
     elif misfit:
         verdict = (
             "the model does not describe these data (residuals above the noise in "
@@ -427,8 +436,18 @@ def _initial(sets: list[Data], lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.log([S, y * S, 0.1 * S / omega])
 
 
+class _OutOfTime(Exception):
+    """A fit ran past its time budget (max_seconds)."""
+
+
+#: the time a fit may take (s) before it stops unconverged and says so: an hour's budget
+#: would hide a fit the model cannot make (the worked example takes seconds)
+MAX_FIT_SECONDS = 300.0
+
+
 def fit(*data, bounds: dict | None = None, start: dict | None = None,
-        noise: float | dict | None = None) -> FitResult:  # fmt: skip
+        noise: float | dict | None = None,
+        max_seconds: float = MAX_FIT_SECONDS) -> FitResult:  # fmt: skip
     """Fit S, sigma_Y and eta_p to one or more data sets jointly (see the module docstring).
 
     Parameters
@@ -443,6 +462,9 @@ def fit(*data, bounds: dict | None = None, start: dict | None = None,
     noise : float or dict, optional
         The data's relative noise level (0.02 for 2 %), or {source: level}; default
         estimated from replicates or a smooth fit of each data set.
+    max_seconds : float, optional
+        The time the fit may take (default MAX_FIT_SECONDS); past it the fit stops at
+        its best point so far with ``converged`` False and a message saying so.
 
     Returns
     -------
@@ -455,13 +477,17 @@ def fit(*data, bounds: dict | None = None, start: dict | None = None,
     sets = _sets_of(data)
     if not sets:
         raise NatmetricInputError("give one or more data files", ("data",))
+    check_number("max_seconds", max_seconds, "> 0", "s")
     for d in sets:
         check_data(d)
     points = sum(d.size for d in sets)
-    if points < len(PARAMETERS):  # fewer points than parameters determine nothing
+    if points < len(PARAMETERS) or (points == len(PARAMETERS) and noise is None):
+        # fewer points than parameters determine nothing; as many, without a noise
+        # level, fit exactly and leave no scatter to give an uncertainty
         raise NatmetricInputError(
             f"data: {points} point(s) for {len(PARAMETERS)} parameters (S, sigma_Y, eta_p); "
-            f"give at least {len(PARAMETERS)}", ("data",))  # fmt: skip
+            f"give at least {len(PARAMETERS) + 1}, or {len(PARAMETERS)} with the noise "
+            "level", ("data",))  # fmt: skip
     levels = noise.values() if isinstance(noise, dict) else [] if noise is None else [noise]
     for level in levels:
         if isinstance(level, bool) or not (isinstance(level, int | float) and 0 < level < 1):
@@ -476,9 +502,11 @@ def fit(*data, bounds: dict | None = None, start: dict | None = None,
     LOG.info("fit: starting from the closed forms, S = %.4g Pa, sigma_Y = %.4g Pa, "
              "eta_p = %.4g Pa s (%.1f s)", *np.exp(x0), time.perf_counter() - t0)  # fmt: skip
     width = sum(_width(d) for d in sets)
-    calls = {"n": 0, "shown": time.perf_counter()}
+    calls = {"n": 0, "shown": time.perf_counter(), "best": (math.inf, x0), "budget": True}
 
     def residual(x):
+        if calls["budget"] and time.perf_counter() - t0 > max_seconds:
+            raise _OutOfTime
         calls["n"] += 1
         try:
             r = np.concatenate(_residual_sets(_material_of(x), sets))
@@ -489,10 +517,21 @@ def fit(*data, bounds: dict | None = None, start: dict | None = None,
             calls["shown"] = now
             LOG.info("fit: %d evaluations, rms %.3g (relative), %.0f s", calls["n"],
                      float(np.sqrt(np.mean(r * r))), now - t0)  # fmt: skip
+        if float(r @ r) < calls["best"][0]:
+            calls["best"] = (float(r @ r), np.array(x, dtype=float))
         return r
 
-    sol = least_squares(residual, x0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4,
-                        xtol=XTOL, ftol=TOL, gtol=TOL, max_nfev=400)  # fmt: skip
+    options = dict(bounds=(lo, hi), x_scale=1.0, diff_step=1e-4, xtol=XTOL, ftol=TOL, gtol=TOL)
+    try:
+        sol = least_squares(residual, x0, max_nfev=400, **options)
+    except _OutOfTime:  # the best point so far, with its Jacobian, marked not converged
+        calls["budget"] = False
+        LOG.warning("fit: stopped after %.0f s (%d evaluations), the time budget, before "
+                    "converging", time.perf_counter() - t0, calls["n"])  # fmt: skip
+        sol = least_squares(residual, calls["best"][1], max_nfev=1, **options)
+        sol.success = False
+        sol.message = (f"stopped after {max_seconds:g} s ({calls['n']} evaluations), the "
+                       "time budget, before converging: the result is not a fit")
     LOG.info("fit: done after %d evaluations (%.1f s)", calls["n"], time.perf_counter() - t0)
     x = sol.x.copy()
     S_fit = math.exp(x[0])

@@ -244,6 +244,8 @@ def steady_stress(rate: float, yield_: float) -> float:
         return shear_yield_stress(yield_)
     lo = shear_yield_stress(yield_)
     hi = max(2 * lo, 1.0)
+    if _steady_rate(lo, yield_) >= rate:  # a rate within rounding of yield's own
+        return lo
     while _steady_rate(hi, yield_) < rate:  # at large rates s ~ rate^(1/3)
         hi *= 2
     return float(brentq(lambda s: _steady_rate(s, yield_) - rate, lo, hi, xtol=1e-15))
