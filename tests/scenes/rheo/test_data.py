@@ -53,6 +53,21 @@ def test_a_trios_export_gives_its_flow_sweep_and_amplitude_sweep_in_si_units(tmp
     assert [d.kind for d in read_any(path)] == ["flow-curve", "oscillation"]
 
 
+def test_the_labelled_trios_layout_and_the_flow_ramp_step_are_read(tmp_path):
+    """The "Export to LIMS" layout RheoJAX reads: a count of points, the names row led by
+    "Variables", the units and data rows by "Data point", and a step named "Flow ramp".
+    It was refused ("2 values for 3 columns", or "no step natmetric fits")."""
+    text = ("Filename\tpaste.tri\n\n[step]\nFlow ramp - 1\nNumber of points\t3\n"
+            "Variables\tStress\tShear rate\nData point\tPa\t1/s\n"
+            "Data point\t30.1\t1\nData point\t31.0\t10\nData point\t40.2\t100\n")
+    path = tmp_path / "lims.txt"
+    path.write_text(text, encoding="utf-8")
+    (flow,) = read_export(path)
+    assert flow.kind == "flow-curve" and flow.source.endswith("#Flow ramp - 1")
+    assert flow.columns["shear_rate"].tolist() == [1.0, 10.0, 100.0]
+    assert flow.columns["stress"].tolist() == [30.1, 31.0, 40.2]
+
+
 def test_a_semicolon_table_with_decimal_commas_and_bracketed_units_is_read(tmp_path):
     path = tmp_path / "flow.csv"
     path.write_text("Meas. Pts.;Shear Rate;Shear Stress;Viscosity\n;[1/s];[Pa];[Pa·s]\n"

@@ -62,7 +62,8 @@ EXPORT_NAMES = {
     "frequency": "frequency",
 }
 #: TRIOS step names (lower case, any suffix such as " - 1") natmetric fits
-_STEPS = {"flow sweep": "flow-curve", "amplitude sweep": "oscillation",
+_STEPS = {"flow sweep": "flow-curve", "flow ramp": "flow-curve", "flow curve": "flow-curve",
+          "steady state flow": "flow-curve", "amplitude sweep": "oscillation",
           "frequency sweep": "oscillation", "oscillation amplitude": "oscillation",
           "oscillation frequency": "oscillation"}  # fmt: skip
 
@@ -215,6 +216,12 @@ def _unit(text: str) -> str:
     return {"s-1": "1/s", "s^-1": "1/s", "1/s": "1/s", "rad/s": "rad/s", "": "-"}.get(u, u)
 
 
+#: rows of a TRIOS step before its names row, and the labels that lead its names, units and
+#: data rows (the "Export to LIMS" layouts RheoJAX and hermes-rheo read)
+_PREAMBLE = ("number of points", "step name")
+_ROW_LABELS = ("variables", "data point", "")
+
+
 def _is_number(cell: str) -> bool:
     try:
         float(cell.strip().replace(",", "."))
@@ -225,12 +232,16 @@ def _is_number(cell: str) -> bool:
 
 def _table(path: Path, source: str, rows: list[tuple[int, list[str]]], decimal_comma: bool):
     """One exported table -> Data: the names row, the units row, the numeric rows."""
-    while rows and (len(rows[0][1]) < 2 or all(_is_number(c) for c in rows[0][1] if c.strip())):
-        rows = rows[1:]  # a step name or a blank line before the names row
+    while rows and (len(rows[0][1]) < 2 or all(_is_number(c) for c in rows[0][1] if c.strip())
+                    or rows[0][1][0].strip().lower() in _PREAMBLE):  # fmt: skip
+        rows = rows[1:]  # a step name, a count of points or a blank line before the names
     if len(rows) < 3:
         raise NatmetricInputError(f"{source}: a names row, a units row and data are needed",
                                   ("data",))  # fmt: skip
     heads, units = rows[0][1], rows[1][1]
+    if heads and heads[0].strip().lower() in _ROW_LABELS:  # "Variables", "Data point", ""
+        heads = heads[1:]
+        units = units[1:] if units and units[0].strip().lower() in _ROW_LABELS else units
     picked: dict[str, tuple[int, float]] = {}
     for i, head in enumerate(heads):
         name = EXPORT_NAMES.get(head.strip().lower())
