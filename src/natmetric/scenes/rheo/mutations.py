@@ -78,6 +78,24 @@ MUTATIONS = (
         "tests": ('tests/scenes/rheo/test_fit.py',),
     },
     {
+        "key": 'outlier-critical',
+        "path": 'src/natmetric/scenes/rheo/diagnostics.py',
+        "old": '        p = 1 - alpha / (2 * (n - i + 1))',
+        "new": '        p = 1 - alpha * 20 / (2 * (n - i + 1))',
+        "reason": "the outlier test's critical value at p < 0.2 (points of data the model "
+                  "made called outliers)",
+        "tests": ('tests/scenes/rheo/test_fit.py',),
+    },
+    {
+        "key": 'outlier-scale',
+        "path": 'src/natmetric/scenes/rheo/diagnostics.py',
+        "old": '        if abs(x[j] - x.mean()) / sd > lam:',
+        "new": '        if abs(x[j] - x.mean()) / sd > 2 * lam:',
+        "reason": 'a rogue point let through as noise (the outlier test at twice its '
+                  'critical value)',
+        "tests": ('tests/scenes/rheo/test_fit.py',),
+    },
+    {
         "key": 'epp-loss',
         "path": 'src/natmetric/scenes/rheo/models.py',
         "old": '    g2 = 4 * G / math.pi * r * (1 - r)',
