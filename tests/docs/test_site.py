@@ -26,13 +26,20 @@ def test_the_site_builds_strictly_with_its_api_reference(tmp_path):
         assert name in api, name
 
 
-def test_a_broken_link_fails_the_strict_build(tmp_path):
+def _site_copy(tmp_path) -> Path:
+    """What the site is built from, copied: the docs, the sources its API pages read, the
+    tools its hooks import, the config and the README (the snippets the home page takes)."""
     copy = tmp_path / "repo"
     shutil.copytree(ROOT / "docs", copy / "docs")
     shutil.copytree(ROOT / "src", copy / "src", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copy(ROOT / "mkdocs.yml", copy / "mkdocs.yml")
     shutil.copytree(ROOT / "tools", copy / "tools")
-    shutil.copy(ROOT / "README.md", copy / "README.md")  # the snippets the home page takes
+    shutil.copy(ROOT / "mkdocs.yml", copy / "mkdocs.yml")
+    shutil.copy(ROOT / "README.md", copy / "README.md")
+    return copy
+
+
+def test_a_broken_link_fails_the_strict_build(tmp_path):
+    copy = _site_copy(tmp_path)
     page = copy / "docs/guide/results.md"
     page.write_text(page.read_text() + "\nSee [the missing page](missing.md).\n")
     done = _build(copy, tmp_path / "site")
@@ -40,12 +47,7 @@ def test_a_broken_link_fails_the_strict_build(tmp_path):
 
 
 def test_a_scenes_page_joins_the_user_guide_without_an_edit_of_the_config(tmp_path):
-    copy = tmp_path / "repo"
-    shutil.copytree(ROOT / "docs", copy / "docs")
-    shutil.copytree(ROOT / "src", copy / "src", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copytree(ROOT / "tools", copy / "tools")
-    shutil.copy(ROOT / "mkdocs.yml", copy / "mkdocs.yml")
-    shutil.copy(ROOT / "README.md", copy / "README.md")
+    copy = _site_copy(tmp_path)
     (copy / "docs/scenes").mkdir(exist_ok=True)
     (copy / "docs/scenes/a_new_scene.md").write_text("# A new scene\n\nIts page.\n")
     done = _build(copy, tmp_path / "site")

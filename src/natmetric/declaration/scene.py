@@ -367,8 +367,7 @@ class Scene:
             heads = sp.sympify(f).atoms(AppliedUndef)
             for h in heads:
                 check_name(h.func.__name__, f"{where}: a driven function")
-        solved = {f"d{h.func.__name__}_dt" for f, v in self.drive.items() if v is SOLVED
-                  for h in sp.sympify(f).atoms(AppliedUndef)}  # fmt: skip
+        solved = set(self.solved_rates())
         b_names = {str(c) for c in left_tensor(self.n_d)}
         variables = set(self.state.variables) or b_names
         for v in self.state.variables:
@@ -407,15 +406,19 @@ class Scene:
             check_symbols(self.plasticity.nu(eps, self.symbols()), params | {"eps"},
                           f"{where}: the plasticity law")  # fmt: skip
 
+    def solved_rates(self) -> tuple[str, ...]:
+        """The names of the SOLVED drive rates, d<function>_dt, usable in observables."""
+        from sympy.core.function import AppliedUndef
+
+        return tuple(f"d{h.func.__name__}_dt" for f, v in self.drive.items() if v is SOLVED
+                     for h in sp.sympify(f).atoms(AppliedUndef))  # fmt: skip
+
     def model_units(self) -> dict[str, str]:
         """The model unit of each of the scene's own names that is not a pure number:
         the declared ``units`` of observables, l0/tau0 for the velocities and 1/tau0 for
-        the solved drive rates (d<function>_dt)."""
-        from sympy.core.function import AppliedUndef
-
+        the solved drive rates (:meth:`solved_rates`)."""
         out = dict.fromkeys(self.velocities.values(), "l0/tau0")
-        out.update({f"d{h.func.__name__}_dt": "1/tau0" for f, v in self.drive.items()
-                    if v is SOLVED for h in sp.sympify(f).atoms(AppliedUndef)})  # fmt: skip
+        out.update(dict.fromkeys(self.solved_rates(), "1/tau0"))
         out.update({k: u for k, u in self.units.items() if u != "1"})
         return out
 

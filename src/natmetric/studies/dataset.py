@@ -218,15 +218,17 @@ def column_dataset(
     attrs: Mapping[str, object] | None = None,
     *,
     values: Mapping[str, object] | None = None,
+    known: Mapping[str, tuple[str, str]] | None = None,
 ):
     """A Dataset of ``snapshots[time, field, node]`` on ``coords`` (``time``, ``zeta`` and
     optionally ``requested_time`` and ``history_time``) with scalar ``histories`` on
     ``history_time`` and the run's results ``values`` (:func:`results`); every variable
-    gets its CF attributes (:func:`info`).  Call :func:`finish` on it for a file."""
+    gets its CF attributes (:func:`info`, with a scene's own names ``known``).  Call
+    :func:`finish` on it for a file."""
     import xarray as xr
 
     data = {
-        f: (("time", "zeta"), np.asarray(snapshots[:, i, :], dtype=float), info(f))
+        f: (("time", "zeta"), np.asarray(snapshots[:, i, :], dtype=float), info(f, known))
         for i, f in enumerate(fields)
     }
     for name, series in (histories or {}).items():
@@ -235,7 +237,7 @@ def column_dataset(
     for name, values_ in coords.items():
         dim = "time" if name == "requested_time" else name
         cs[name] = ((dim,), np.asarray(values_, dtype=float), info(name))
-    more, scalars = results(values or {})
+    more, scalars = results(values or {}, known)
     return xr.Dataset({**data, **scalars}, coords=cs, attrs={**(attrs or {}), **more})
 
 
@@ -246,15 +248,16 @@ def series_dataset(
     attrs: Mapping[str, object] | None = None,
     *,
     values: Mapping[str, object] | None = None,
+    known: Mapping[str, tuple[str, str]] | None = None,
 ):
     """A Dataset of a homogeneous run, ``samples[time, field]``, on the dim ``time``, with
-    the run's results ``values`` (:func:`results`)."""
+    the run's results ``values`` (:func:`results`); ``known`` as for :func:`column_dataset`."""
     import xarray as xr
 
-    data = {f: (("time",), np.asarray(samples[:, i], dtype=float), info(f))
+    data = {f: (("time",), np.asarray(samples[:, i], dtype=float), info(f, known))
             for i, f in enumerate(fields)}  # fmt: skip
     coords = {"time": (("time",), np.asarray(times, dtype=float), info("time"))}
-    more, scalars = results(values or {})
+    more, scalars = results(values or {}, known)
     return xr.Dataset({**data, **scalars}, coords=coords, attrs={**(attrs or {}), **more})
 
 

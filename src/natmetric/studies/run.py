@@ -147,22 +147,24 @@ class SceneRun:
         taken = {*self.fields, *self.series}  # a homogeneous run's observables at t_end
         values = {(f"{k}_final" if k in taken else k): v for k, v in summary.items()
                   if k not in ("scene", "params", "wall_seconds")}  # fmt: skip
+        known = {}  # the scene's own names in the units it declares
+        for base, unit in self.units.items():
+            if base not in FIELD_INFO:
+                known[base] = (base.replace("_", " "), unit)
+                known[f"{base}_final"] = (f"{base.replace('_', ' ')}, at the end of the run",
+                                          unit)  # fmt: skip
         if self.cells is None:
-            ds = series_dataset(self.fields, self.times, self.samples, attrs, values=values)
+            ds = series_dataset(self.fields, self.times, self.samples, attrs, values=values,
+                                known=known)  # fmt: skip
         else:
             ds = column_dataset(self.fields, self.samples, {"time": self.times,
-                                "zeta": self.zeta}, attrs=attrs, values=values)  # fmt: skip
+                                "zeta": self.zeta}, attrs=attrs, values=values,
+                                known=known)  # fmt: skip
         for name, series in self.series.items():  # the observables as time series
             if name in ds:
                 continue
             dims = ("time",) if self.cells is None else ("time", "zeta")
-            ds[name] = (dims, np.asarray(series, dtype=float), info(name))
-        for name in ds.variables:  # the scene's own names in the units it declares
-            base = name.removesuffix("_final")
-            if base in self.units and base not in FIELD_INFO:
-                at_end = ", at the end of the run" if name != base else ""
-                known = {name: (f"{base.replace('_', ' ')}{at_end}", self.units[base])}
-                ds[name].attrs.update(info(name, known))
+            ds[name] = (dims, np.asarray(series, dtype=float), info(name, known))
         return finish(ds, material, density)
 
     def summary(self) -> dict:
