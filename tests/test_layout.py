@@ -26,7 +26,9 @@ DOWNSTREAM_OF_SYMBOLIC = [
     ["natmetric", s] for s in ("scenes", "numerics", "codegen", "studies", "cli")
 ]
 #: pointwise functions with one scalar per field (numba inlines them), by design
-SCALAR_KERNELS = {("scenes/slope/peers.py", "_rates"), ("scenes/slope/peers.py", "rates_numpy")}
+SCALAR_KERNELS = {("scenes/slope/peers.py", "_rates"), ("scenes/slope/peers.py", "rates_numpy"),
+                  ("numerics/kernel_interface.py", "point_rates"),
+                  ("numerics/mpm.py", "point_rates"), ("numerics/mpm.py", "_law")}
 LAYER_NAMES = ("ground", "core", "declaration", "codegen", "studies", "scene folders", "top")
 
 

@@ -115,6 +115,10 @@ COMMANDS: dict[str, Command] = {
                         "0.005", "--frequency", "4", "--thickness", "0.01", "--density", "1500",
                         "--duration", "1", "--dry-rate", "0.1", "--strength", "30")),
     "couette": Command(("natmetric", "couette", "--json")),
+    "slump": Command(("natmetric", "slump", "--json", "--figure", "{out}/fig_slump.png"),
+                     ("fig_slump.png",),
+                     ("natmetric", "slump", "--t-end", "20", "--cells", "8", "--json",
+                      "--figure", "{out}/fig_slump.png")),
     "mutate": Command(("python", "tools/mutate.py"), quick=()),
 }
 #: the gallery: (title, figure file in docs/, the command that draws it), in page order
@@ -139,6 +143,7 @@ GALLERY: tuple[tuple[str, str, str], ...] = (
     ("A fit to a flow curve and an amplitude sweep", "fig_rheo_fit.png", "fit"),
     ("A fit to data the model did not make", "fig_rheo_fit_hb.png", "fit-hb"),
     ("Convergence: error against cells and wall time", "fig_convergence.png", "convergence"),
+    ("The slump to arrest against lubrication theory", "fig_slump.png", "slump"),
 )
 # fmt: on
 

@@ -52,6 +52,8 @@ _LAZY = {
     "FieldValue": ("natmetric.declaration.scene", "FieldValue"),
     "Condition": ("natmetric.declaration.scene", "Condition"),
     "FreeSurface": ("natmetric.declaration.scene", "FreeSurface"),
+    "Symmetry": ("natmetric.declaration.scene", "Symmetry"),
+    "Periodic": ("natmetric.declaration.scene", "Periodic"),
     "left_tensor": ("natmetric.declaration.scene", "left_tensor"),
     "time": ("natmetric.declaration.scene", "time"),
     "SOLVED": ("natmetric.declaration.scene", "SOLVED"),

@@ -5,7 +5,8 @@ raises ZeroDivisionError, e.g. at the all-zero initial state); the solver
 detects non-finite values itself.  A function compiled with ``cache=True`` keeps
 numba's on-disk cache, but a cache file that cannot be read (truncated, garbage,
 from another numba) is not an error: the function is compiled again and the file
-rewritten (:class:`TolerantCache`).  Setting NATMETRIC_NO_JIT=1 runs everything
+rewritten (:class:`TolerantCache`).  ``prange`` is numba's parallel range (the
+plain ``range`` without numba).  Setting NATMETRIC_NO_JIT=1 runs everything
 as plain Python (for debugging and coverage).
 """
 
@@ -18,8 +19,11 @@ if os.environ.get("NATMETRIC_NO_JIT"):
 
     def njit(func=None, **_):
         return func if func is not None else (lambda f: f)
+
+    prange = range
 else:
     import numba
+    from numba import prange  # noqa: F401 (the parallel loops of generated 2-D kernels)
     from numba.core.caching import FunctionCache
 
     class TolerantCache(FunctionCache):

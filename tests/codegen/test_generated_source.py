@@ -14,7 +14,7 @@ from natmetric.codegen.spec import KernelSpec
 
 GENERATED = Path(__file__).resolve().parents[2] / "src" / "natmetric" / "generated"
 MODULES = {"math", "numpy", "np", "numba", "functools"}
-BUILTINS = {"abs", "float", "int", "max", "min", "range", "len", "round", "njit"}
+BUILTINS = {"abs", "float", "int", "max", "min", "range", "len", "round", "njit", "prange"}
 IMPORTS = {"functools", "math", "numpy", "natmetric.jit"}
 
 

@@ -14,8 +14,11 @@ from natmetric.declaration.registry import committed_kernel, committed_targets, 
 
 ENTRIES = entries()
 DECLARED = [name for name, e in ENTRIES.items() if e.declaration]
-#: the declared scenes that also have a committed kernel (derived by the paper's route)
-COMMITTED = [name for name in DECLARED if ENTRIES[name].committed]
+#: the declared scenes that also have a committed kernel derived by the paper's route; a
+#: 2-D scene's committed kernel is its declaration's own (its point law is tested against
+#: the upper-convected relaxation in tests/declaration/test_plane.py)
+COMMITTED = [name for name in DECLARED if ENTRIES[name].committed
+             and len(ENTRIES[name].scene().depends_on) < 2]  # fmt: skip
 
 
 def test_the_built_in_scenes_are_found_in_their_folders():

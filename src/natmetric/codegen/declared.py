@@ -16,7 +16,40 @@ from natmetric.symbolic.algebra import adjugate_plain, det_plain
 from natmetric.symbolic.geometry import T
 
 
-def kernel_spec(derived: DerivedScene) -> KernelSpec:
+def kernel_spec(derived) -> KernelSpec:
+    """The kernel spec of a derived scene (:func:`column_spec`) or of a 2-D label
+    scene (:func:`plane_spec`)."""
+    from natmetric.declaration.plane import DerivedPlane
+
+    if isinstance(derived, DerivedPlane):
+        return plane_spec(derived)
+    return column_spec(derived)
+
+
+def plane_spec(derived) -> KernelSpec:
+    """The kernel spec of a 2-D label scene: its point law (:func:`column_spec` of the
+    tangent map's scene, the velocity gradient among the parameters) with the stress,
+    the stored energy, the body force and the walls, for the material point method."""
+    import dataclasses
+
+    point = column_spec(derived.point)
+    scene = derived.scene
+    doc = (
+        f"The declared 2-D scene {scene.name}, on its label space (xi, zeta), integrated by\n"
+        "the material point method (natmetric.numerics.mpm).  At a material point with\n"
+        "velocity gradient L: d_t b = L b + b L^T + nu (K 1 - b), K (r3), Eps = tr b - 2\n"
+        "(e5), nu(Eps) by the scene's law; the stress is dev(S b) of (e6) and the\n"
+        "pressure is the bulk modulus's; nondimensional (S = rho = eta_p = 1, section\n"
+        "IV D).\n" + "\n".join(f"{w}: {how}" for w, how in derived.checks)
+    )
+    walls = tuple((w.component, w.kind, w.a, w.c, w.e) for w in derived.walls)
+    return dataclasses.replace(point, name=scene.name, doc=doc, scheme="mpm",
+                               stress=derived.stress, energy=derived.energy, body=derived.body,
+                               walls=walls, symmetry=derived.symmetry,
+                               periodic=derived.periodic)  # fmt: skip
+
+
+def column_spec(derived: DerivedScene) -> KernelSpec:
     """The kernel spec of a derived scene: K, Eps and nu(Eps) as auxiliaries.
 
     K is printed as n_d det(b)^((n_d - 1)/n_d) / tr(adj b), the K of the

@@ -69,6 +69,9 @@ def check_spec(spec: KernelSpec) -> None:
         for a in fargs:
             _name(a, f"closed form {n}'s argument")
         _check_expr(e, set(fargs), f"closed form {n}")
+    for e in (*spec.stress, *([spec.energy] if spec.energy is not None else []), *spec.body,
+              *(x for w in spec.walls for x in w[2:])):  # fmt: skip
+        _check_expr(sp.sympify(e), known, spec.name)
     if spec.schedule_formula is not None:
         for a in spec.schedule_args:
             _name(a, "schedule argument")
@@ -143,15 +146,69 @@ def template(module) -> list[str]:
     return text.split(TEMPLATE_MARKER, 1)[1].strip("\n").splitlines()
 
 
+def _float_code(expr, printer) -> str:
+    """A float-valued expression as code: a number as its literal, else float(...)."""
+    e = sp.sympify(expr)
+    return repr(float(e)) if e.is_Number else f"float({printer.doprint(e)})"
+
+
+def _plane(spec: KernelSpec, printer) -> list[str]:
+    """A 2-D label scene's point law as the material point template calls it:
+    ``point_rates`` (the velocity gradient put among the parameters, the forcing factor
+    1: only the body force is scheduled), ``deviatoric_stress``, ``stored_energy``,
+    ``body_force`` and ``wall_conditions``."""
+    if spec.scheme != "mpm":
+        return []
+    from natmetric.declaration.plane import FIELDS, GRADIENT
+
+    if spec.fields != FIELDS or spec.params[1:5] != GRADIENT:
+        raise ValueError(f"{spec.name}: a 2-D kernel's fields are {FIELDS}, its parameters "
+                         f"(drive_factor, {', '.join(GRADIENT)}, ...)")
+    scene_p = spec.params[5:]
+    call = ", ".join([*FIELDS, "0.0", "0.0", "0.0", "1.0", *GRADIENT,
+                      *(f"p[{k}]" for k in range(len(scene_p)))])  # fmt: skip
+    def unpack(expr_list) -> list[str]:
+        need = {str(x) for e in expr_list for x in sp.sympify(e).free_symbols}
+        return [f"    {n} = p[{k}]" for k, n in enumerate(scene_p) if n in need]
+
+    lines = ["", "", "@njit(cache=True)", f"def point_rates({', '.join(FIELDS)}, "
+             f"{', '.join(GRADIENT)}, p):",
+             '    """d_t b at a material point with velocity gradient L; p: the scene\'s',
+             '    parameters (PARAMS after drive_factor and L)."""', f"    return rates({call})"]
+    lines += ["", "", "@njit(cache=True)", f"def deviatoric_stress({', '.join(FIELDS)}):",
+              '    """The deviatoric Cauchy stress (s_xx, s_xz, s_zz) of (e6)."""',
+              "    return " + ", ".join(printer.doprint(e) for e in spec.stress)]
+    lines += ["", "", "@njit(cache=True)", f"def stored_energy({', '.join(FIELDS)}):",
+              '    """The elastic energy per unit volume, E = S Eps / 2 (e5)."""',
+              f"    return {printer.doprint(spec.energy)}"]
+    lines += ["", "", "@njit(cache=True)", "def body_force(p):",
+              '    """The body force per unit volume (G_x, G_z) (rho = 1)."""', *unpack(spec.body),
+              f"    return {_float_code(spec.body[0], printer)}, "
+              f"{_float_code(spec.body[1], printer)}"]
+    exprs = [x for w in spec.walls for x in w[2:]]
+    lines += ["", "", f"SYMMETRY = {spec.symmetry!r}", f"PERIODIC = {spec.periodic!r}", "", "",
+              "def wall_conditions(p):",
+              '    """The walls at zeta = 0: (component, kind, a, c, e) of a f + c f\' + e = 0',
+              '    (natmetric.declaration.plane.Wall), from the scene\'s parameters p."""',
+              *unpack(exprs),
+              "    return (" + "".join(f"({w[0]}, {w[1]}, " + ", ".join(
+                  _float_code(x, printer) for x in w[2:]) + "), "
+                  for w in spec.walls) + ")"]  # fmt: skip
+    return lines
+
+
 def _integrator(spec: KernelSpec) -> list[str]:
     """The integrator for the spec: the schedules and the Richtmyer column template,
     or RK4 for a 0-D scene, with the constants they use written out (so the file,
     and with it numba's on-disk cache, changes whenever they do)."""
-    from natmetric.numerics import problem, richtmyer, rk4, schedules
+    from natmetric.numerics import mpm, problem, richtmyer, rk4, schedules
 
     names = ("OK", "NON_FINITE", "RUNAWAY", "CFL_EXCEEDED", "CFL_LIMIT", "CHECK_EVERY")
     consts = [f"{n} = {getattr(problem, n)!r}" for n in names]
-    body = template(richtmyer if has_gradients(spec) else rk4)
+    if spec.scheme == "mpm":
+        names = (*names, "UNRESOLVED")
+        consts = [f"{n} = {getattr(problem, n)!r}" for n in names]
+    body = template(mpm if spec.scheme == "mpm" else richtmyer if has_gradients(spec) else rk4)
     sched = template(schedules)
     if spec.schedule_formula is not None:  # the scene's own f(t) in place of the NaN stub
         py = PythonCodePrinter({"fully_qualified_modules": True, "standard": "python3"})
@@ -254,7 +311,7 @@ def render(
         "import numpy",
         "import numpy as np",
         "",
-        "from natmetric.jit import njit",
+        "from natmetric.jit import njit" + (", prange" if spec.scheme == "mpm" else ""),
         "",
         f"NAME = {spec.name!r}",
         f"FIELDS = {spec.fields!r}",
@@ -288,6 +345,7 @@ def render(
     lines += [f"    out[{k}] = r[{k}]" for k in range(nf)]
     lines += _interior(spec)
     lines += _apply_boundary(spec, py)
+    lines += _plane(spec, py)
     lines += [
         "",
         "",

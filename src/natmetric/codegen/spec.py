@@ -56,6 +56,19 @@ class KernelSpec:
     #: (b_xx, b_yy, ..., then b_xy, ...), printed as ``left_tensor_numpy(fields...,
     #: params...)``: a run checks that every state it visits is positive definite
     left_tensor: tuple[sp.Expr, ...] = ()
+    #: the integrator: "" (RK4 or Richtmyer, by whether the rates hold gradients) or
+    #: "mpm" (a 2-D label scene: the material point method, natmetric.numerics.mpm)
+    scheme: str = ""
+    #: "mpm": the deviatoric stress (s_xx, s_xz, s_zz) and the stored energy in the
+    #: fields, the body force (G_x, G_z) in the parameters, the wall conditions
+    #: (component, kind, a, c, e) in the parameters (natmetric.declaration.plane.Wall),
+    #: and whether xi = 0 is a mirror / xi is periodic
+    stress: tuple[sp.Expr, ...] = ()
+    energy: sp.Expr | None = None
+    body: tuple[sp.Expr, ...] = ()
+    walls: tuple[tuple[int, int, sp.Expr, sp.Expr, sp.Expr], ...] = ()
+    symmetry: bool = False
+    periodic: bool = False
 
     def symbol(self, name: str) -> sp.Symbol:
         return sp.Symbol(name, real=True)
@@ -93,6 +106,14 @@ class KernelSpec:
         for name, args, expr, _ in self.closed_forms:
             h.update(f"{name}{args}".encode())
             h.update(sp.srepr(expr).encode())
+        if self.scheme:  # (the digests of the other kernels are those they always had)
+            h.update(f"{self.scheme}|{self.symmetry}|{self.periodic}".encode())
+            for expr in (*self.stress, self.energy, *self.body):
+                h.update(sp.srepr(sp.sympify(expr)).encode())
+            for wall in self.walls:
+                h.update(repr(wall[:2]).encode())
+                for expr in wall[2:]:
+                    h.update(sp.srepr(sp.sympify(expr)).encode())
         return h.hexdigest()
 
     def rest_state(self) -> tuple[float, ...]:

@@ -37,9 +37,13 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
+
+if TYPE_CHECKING:
+    from natmetric.declaration.plane import DerivedPlane
 
 from natmetric.declaration.scene import (
     SOLVED,
@@ -104,7 +108,7 @@ class DerivedScene:
 
     @property
     def column(self) -> bool:
-        return bool(self.scene.depends_on)
+        return len(self.scene.depends_on) == 1
 
     def symbol(self, name: str) -> sp.Symbol:
         """The plain symbol of a field, a parameter or an auxiliary (nu, K, eps)."""
@@ -328,7 +332,7 @@ class Steps:
     plain: dict
 
 
-def derive(scene: Scene) -> DerivedScene:
+def derive(scene: Scene) -> DerivedScene | DerivedPlane:
     """Derive the law of a declared scene, checking every step (the module docstring's 1-6).
 
     Parameters
@@ -338,7 +342,8 @@ def derive(scene: Scene) -> DerivedScene:
 
     Returns
     -------
-    DerivedScene
+    DerivedScene or DerivedPlane
+        (a 2-D label scene's law at a material point: natmetric.declaration.plane)
         ``fields`` and their ``rates`` (sympy, in the fields, their d/dzeta for a
         column, and the parameters), ``eps`` (e5), ``nu`` (*3), ``K_form`` (r3),
         the ``boundary`` conditions solved for a field, the ``observables`` and
@@ -350,6 +355,10 @@ def derive(scene: Scene) -> DerivedScene:
         Naming the step that does not hold (an unbounded quantity that does
         not drop out, a family that does not keep det(g_nat g^-1) = 1, ...).
     """
+    if len(scene.depends_on) == 2:
+        from natmetric.declaration.plane import derive_plane
+
+        return derive_plane(scene, derive)
     checks: list[tuple[str, str]] = []
     kin = kinematics(scene, checks)
     rel = relaxation(scene, kin, checks)

@@ -203,6 +203,21 @@ class FreeSurface:
 
 
 @dataclass(frozen=True)
+class Symmetry:
+    """Boundary condition of a 2-D label scene: the line xi = 0 (``at="left"``) is a mirror,
+    the declared body being one half of a symmetric one (U = 0 there, the other half the
+    image of this one)."""
+
+    at: str = "left"
+
+
+@dataclass(frozen=True)
+class Periodic:
+    """Boundary condition of a 2-D label scene: periodic in the first label xi, with the
+    period given by the scene's ``width``."""
+
+
+@dataclass(frozen=True)
 class Scene:
     """A declared scene (see the module docstring); every formula is a sympy expression.
 
@@ -220,8 +235,8 @@ class Scene:
         whose name is a parameter's is that parameter.
     depends_on:
         The labels the fields depend on: () for a homogeneous scene (integrated
-        with RK4), (zeta,) for a column in zeta (Richtmyer); a 2-D label space is
-        not integrated yet.
+        with RK4), (zeta,) for a column in zeta (Richtmyer), (xi, zeta) for a 2-D
+        label space (the material point method, natmetric.declaration.plane).
     drive:
         Imposed rates of map functions, {function: rate}: d f/dt = rate (times the
         schedule factor); a rate :data:`SOLVED` is the unknown that keeps the ``held``
@@ -248,10 +263,16 @@ class Scene:
     schedule:
         :class:`Schedule` of the forcing.
     depth:
-        The parameter giving the column height H / l0 (column scenes).
+        The parameter giving the column height H / l0 (column and 2-D scenes: the
+        label rectangle is 0 <= zeta <= H).
+    width:
+        The parameter giving the label rectangle's width, 0 <= xi <= L (2-D scenes; the
+        period of a periodic one).
     boundary:
         :class:`FieldValue`, :class:`Condition` and :class:`FreeSurface` conditions
-        (column scenes); each is solved for one field at its boundary node.
+        (column scenes: each is solved for one field at its boundary node); a 2-D
+        scene's at ``"bottom"``, ``"top"``, ``"left"`` or ``"right"``, with
+        :class:`Symmetry` and :class:`Periodic`.
     initial:
         State-variable values at t = 0 (default: rest, b = 1, velocities 0).
     observables:
@@ -284,6 +305,7 @@ class Scene:
     doc: str = ""
     contraction: str = ""
     units: Mapping[str, str] = field(default_factory=dict)
+    width: str = ""
 
     def __post_init__(self) -> None:
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", self.name or ""):
@@ -303,14 +325,19 @@ class Scene:
         extra = set(self.depends_on) - set(self.labels)
         if extra:
             raise NatmetricInputError(f"scene {self.name}: depends_on {extra} are not labels")
-        if len(self.depends_on) > 1:
+        if len(self.depends_on) > 1 and (len(self.depends_on) > 2 or self.n_d != 2):
             raise NatmetricInputError(
-                f"scene {self.name}: fields of {len(self.depends_on)} labels are not integrated "
-                "yet (homogeneous or one column label)"
+                f"scene {self.name}: fields of {len(self.depends_on)} labels in {self.n_d} "
+                "dimensions are not integrated yet (homogeneous, one column label, or both "
+                "labels of a 2-D scene)"
             )
         if self.depends_on and self.depth not in self.params:
             raise NatmetricInputError(
                 f"scene {self.name}: a column scene names its height parameter (depth=...)"
+            )
+        if len(self.depends_on) == 2 and self.width not in self.params:
+            raise NatmetricInputError(
+                f"scene {self.name}: a 2-D scene names its width parameter (width=...)"
             )
         solved = sum(1 for v in self.drive.values() if v is SOLVED)
         if solved != len(self.held):
@@ -396,7 +423,8 @@ class Scene:
             if isinstance(bc, FieldValue):
                 check_name(bc.field, f"{where}: boundary field")
             elif isinstance(bc, Condition):
-                check_symbols(bc.expr, fields, f"{where}: boundary condition")
+                normal = {f"d_{v}" for v in velocities} if len(self.depends_on) == 2 else set()
+                check_symbols(bc.expr, fields | normal, f"{where}: boundary condition")
                 if bc.solve_for:
                     check_name(bc.solve_for, f"{where}: boundary condition's solve_for")
         if self.schedule.kind == "formula":
@@ -479,6 +507,8 @@ class Scene:
             h.update(b"|")
 
         for name in self.__dataclass_fields__:
+            if name == "width" and not self.width:  # the digests of scenes without one
+                continue
             h.update(name.encode())
             put(getattr(self, name))
         law = self.plasticity

@@ -35,3 +35,24 @@ def wave_speed(q, p):
 def budget_into(q, p, out):
     """The energy densities at a node, in the order of the module's BUDGET."""
     _generated_only("budget_into")
+
+
+def point_rates(b0, b1, b2, lxx, lxz, lzx, lzz, p):
+    """d_t of the natural left tensor (b_xx, b_zz, b_xz) at a material point whose
+    velocity gradient is L (2-D label scenes), the scene's parameters p."""
+    _generated_only("point_rates")
+
+
+def deviatoric_stress(b0, b1, b2):
+    """The deviatoric Cauchy stress (s_xx, s_xz, s_zz) of (e6) at b = (b_xx, b_zz, b_xz)."""
+    _generated_only("deviatoric_stress")
+
+
+def stored_energy(b0, b1, b2):
+    """The elastic energy per unit volume at b = (b_xx, b_zz, b_xz)."""
+    _generated_only("stored_energy")
+
+
+def body_force(p):
+    """The body force per unit volume (G_x, G_z) with the scene's parameters p."""
+    _generated_only("body_force")

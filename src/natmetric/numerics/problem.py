@@ -12,8 +12,9 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
-OK, NON_FINITE, RUNAWAY, CFL_EXCEEDED = 0, 1, 2, 3
-STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: "cfl-exceeded"}
+OK, NON_FINITE, RUNAWAY, CFL_EXCEEDED, UNRESOLVED = 0, 1, 2, 3, 4
+STATUS = {OK: "ok", NON_FINITE: "non-finite", RUNAWAY: "runaway", CFL_EXCEEDED: "cfl-exceeded",
+          UNRESOLVED: "unresolved"}  # fmt: skip
 
 #: Richtmyer's scheme is stable for Courant numbers up to 1.
 CFL_LIMIT = 1.0
@@ -111,3 +112,20 @@ OdeProblem = namedtuple("OdeProblem", "dt p_on p_off schedule sched sample_every
 OdeProblem.__doc__ = """What a homogeneous (0-D) run holds fixed: the step, the parameters
 on and off with the forcing schedule (as in :class:`ColumnProblem`), the
 sampling interval in steps and the runaway limit."""
+
+#: A 2-D label scene's material points (natmetric.numerics.mpm): positions x [n, 2],
+#: velocities v [n, 2], affine velocity fields C [n, 4] (APIC; the velocity gradient),
+#: the fields q [n, 3] (b_xx, b_zz, b_xz), the volume ratio J [n], the deformation
+#: gradient F [n, 4] and the mass m [n] and volume V [n] at t = 0.
+PlaneParticles = namedtuple("PlaneParticles", "x v C q J F m V")
+#: Its background grid: mass and momentum per thread ``nodes`` [threads, nx, nz, 3],
+#: the node velocities ``velocity`` [nx, nz, 2], the cells' J-bar sums ``cells``
+#: [nx, nz, 2]; ``geom`` (dx, x_lo, kappa, zeta_b, cfl, j_tol, z_hi, x_hi), ``conf``
+#: (periodic, periodic cells, the wall's kinds for U and W, symmetry, threads) and the
+#: wall conditions ``walls`` [2, 3] (a, c, e of a f + c f' + e = 0 for U and W).
+PlaneGrid = namedtuple("PlaneGrid", "nodes velocity cells geom conf walls")
+#: What a 2-D run reads and records: the scene's parameters ``p``, its schedule (the
+#: index ``kind`` and parameters ``sched``), ``clock`` [t, dt], ``budget`` [work,
+#: plastic, bulk, wall, largest speed], ``report`` [particle, reason] when unresolved,
+#: and per-particle scratch: ``released`` energy and ``flags``.
+PlaneRecord = namedtuple("PlaneRecord", "p kind sched clock budget report released flags")

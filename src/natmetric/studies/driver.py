@@ -13,7 +13,10 @@ and one call of :func:`integrate`, which has one loop per integrator kind:
   the energy budget are recorded by the compiled integrator;
 * a homogeneous scene (``integrate_ode``, RK4, natmetric.numerics.rk4): one
   call per initial state; an initial state with a second axis is a batch of
-  independent states (the drying's depths), each with its own history.
+  independent states (the drying's depths), each with its own history;
+* a 2-D label scene (``advance_plane``, the material point method,
+  natmetric.numerics.mpm): :func:`integrate_plane` advances its particles to
+  each of the run's output times, where the caller looks at them.
 
 Every run stops cleanly (natmetric.numerics.problem: ok, non-finite, runaway,
 cfl-exceeded), never with NaN in what it returns.  A scheduled forcing (a sine or
@@ -36,13 +39,18 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.numerics.problem import (
+    CFL_EXCEEDED,
     CHUNK_NODE_STEPS,
     MAX_PHASE_STEP,
+    MAX_STEPS,
     OK,
     RUNAWAY_LIMIT,
     ColumnProblem,
     ColumnRecord,
     OdeProblem,
+    PlaneGrid,
+    PlaneParticles,
+    PlaneRecord,
 )
 
 
@@ -242,3 +250,60 @@ def warm(setup: Setup) -> None:
         tiny = Setup(kernel=setup.kernel, q0=q, p_on=setup.p_on, p_off=setup.p_off,
                      dt=min(0.005, setup.dt), steps=1, forcing=setup.forcing)  # fmt: skip
     integrate(tiny)
+
+
+@dataclass(frozen=True)
+class PlaneSetup:
+    """One 2-D run: the module, its material points and grid (natmetric.numerics.problem's
+    PlaneParticles and PlaneGrid), the scene's parameters, the schedule of its body
+    force and the times at which ``look`` sees the state."""
+
+    kernel: ModuleType
+    particles: PlaneParticles
+    grid: PlaneGrid
+    p: np.ndarray
+    times: np.ndarray
+    forcing: Forcing = field(default_factory=Forcing)
+
+
+@dataclass
+class PlaneTrajectory:
+    """How a 2-D run ended: the status, the time reached, the steps, the last step, the
+    budget (work, plastic, bulk viscosity, wall; then the largest speed reached) and, when
+    unresolved, the particle and its reason (natmetric.numerics.mpm's J_OUT or OFF_GRID)."""
+
+    status: int
+    t: float
+    steps: int
+    dt: float
+    budget: np.ndarray
+    report: tuple[int, int]
+    wall_seconds: float
+
+
+def integrate_plane(setup: PlaneSetup, look) -> PlaneTrajectory:
+    """Advance ``setup`` to each of its ``times`` and call ``look(k, particles)`` there
+    (k the time's index; k = 0 before the first step); stops at the first failure."""
+    k, P, G = setup.kernel, setup.particles, setup.grid
+    n = P.x.shape[0]
+    R = PlaneRecord(p=np.asarray(setup.p, dtype=float),
+                    kind=k.SCHEDULES.index(setup.forcing.kind),
+                    sched=np.array(setup.forcing.params, dtype=float), clock=np.zeros(2),
+                    budget=np.zeros(5), report=np.full(2, -1, dtype=np.int64),
+                    released=np.zeros(n), flags=np.zeros(n, dtype=np.int64))  # fmt: skip
+    steps, status = 0, OK
+    t0 = time.perf_counter()
+    look(0, P)
+    for j, t_stop in enumerate(setup.times[1:], start=1):
+        status, did = k.advance_plane(P, G, R, float(t_stop), MAX_STEPS)
+        steps += int(did)
+        if status != OK:
+            break
+        if R.clock[0] < t_stop:  # the step budget ran out
+            status = CFL_EXCEEDED
+            break
+        look(j, P)
+    return PlaneTrajectory(status=int(status), t=float(R.clock[0]), steps=steps,
+                           dt=float(R.clock[1]), budget=R.budget,
+                           report=(int(R.report[0]), int(R.report[1])),
+                           wall_seconds=time.perf_counter() - t0)  # fmt: skip

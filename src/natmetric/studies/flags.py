@@ -92,3 +92,13 @@ def refuse_empty(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
 def given(args: argparse.Namespace, flag: str) -> bool:
     """Whether ``flag`` was typed (the command line records them as ``args.typed``)."""
     return flag in (getattr(args, "typed", None) or ())
+
+
+def param_arguments(parser: argparse.ArgumentParser, params, names: Iterable[str]) -> None:
+    """One ``--NAME`` option (underscores as dashes) per parameter of ``names``, a float
+    with the parameter's default and description; ``yield`` is read into ``yield_``."""
+    for name in names:
+        p = params[name]
+        parser.add_argument(f"--{name.replace('_', '-')}",
+                            dest="yield_" if name == "yield" else name, type=float,
+                            default=p.default, help=p.describe())  # fmt: skip

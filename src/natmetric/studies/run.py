@@ -295,7 +295,8 @@ def run(
     t_end : float, optional
         End time in tau0 (default: the scene's parameter ``t_end``).
     cells : int, optional
-        Cells across a column (column scenes; default 45).
+        Cells across a column (column scenes; default 45), or across the height of a
+        2-D scene (default 16; natmetric.studies.plane.run_plane).
     cfl : float
         Courant number of a column, in (0, 1].
     spec_text : str
@@ -306,8 +307,9 @@ def run(
 
     Returns
     -------
-    SceneRun
-        ``status``, ``regime`` (steady, unsteady, blow-up), ``observables`` and
+    SceneRun or PlaneRun
+        (a 2-D scene's: natmetric.studies.plane) ``status``, ``regime`` (steady,
+        unsteady, blow-up), ``observables`` and
         the samples; ``to_dataset()`` gives them as an xarray Dataset.
     """
     vals = scene.values(params)
@@ -317,6 +319,11 @@ def run(
                                      "no end time of its own", ("t_end",))
         t_end = vals["t_end"]
     t_end = check_number("t_end", t_end, "(0, 1e6]", "tau0")
+    if len(scene.depends_on) == 2:  # a 2-D label space: the material point method
+        from natmetric.studies.plane import run_plane
+
+        return run_plane(scene, vals, t_end, cells=cells, spec_text=spec_text,
+                         committed=committed)  # fmt: skip
     kernel = _kernel(scene, vals, spec_text, committed)
     if hasattr(kernel.module, "integrate_column"):
         return _run_column(scene, kernel, vals, t_end, Grid(cells=cells, cfl=cfl))

@@ -18,7 +18,12 @@ rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
   needs gfortran), on the kernel's grid, and at matched accuracy: the fewest cells
   whose error is no larger than the kernel's (``pyclaw_matched``); null with the
   reason when clawpack is not installed;
-* ``parallel_efficiency``: a sweep on 2 worker processes against 1 (warm pools).
+* ``parallel_efficiency``: a sweep on 2 worker processes against 1 (warm pools);
+* ``plane``: the same layer on the 2-D label space (the registry's ``layer2d`` scene,
+  the material point method, 8 label columns periodic along the slope): its
+  material-point updates per second on 1 and 2 threads, their parallel
+  efficiency, and its cost per label column over the 1-D column kernel's on the
+  same layer, grid and time.
 
 A cell update is one node advanced by one time step.  Each timing is the best of
 ``repeats`` runs.
@@ -224,6 +229,45 @@ def pyclaw_speed(
     }
 
 
+def plane_speed(cells: int = 45, t_end: float = 20.0, columns: int = 8) -> dict:
+    """The 2-D solver on the slope's layer (Fig. E's case: h = 5, 0.6 : 0.3 : 1) on 1 and 2
+    threads, and the 1-D column kernel on the same layer: seconds per label column over
+    the column's (each run's compile excluded: a warm-up run first)."""
+    import numba
+
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane
+    from natmetric.studies.run import run as run_scene
+
+    sc = declared("layer2d")
+    vals = sc.values({"width": 5.0 / cells * columns, "t_end": t_end})
+    most = numba.get_num_threads()
+    walls, updates = {}, {}
+    for threads in sorted({1, min(2, most)}):
+        numba.set_num_threads(threads)
+        try:
+            run_plane(sc, vals, 0.05, cells=cells, samples=2, committed=True)  # warm
+            r = run_plane(sc, vals, t_end, cells=cells, samples=2, committed=True)
+        finally:
+            numba.set_num_threads(most)
+        walls[threads] = r.wall_seconds
+        updates[threads] = r.steps * r.x[0].size / r.wall_seconds
+    col_args = ({"h": 5.0, "forcing": 0.6, "yield": 0.3, "t_star": 100.0}, t_end, cells)
+    run_scene(declared("slope"), col_args[0], t_end=0.1, cells=cells, committed=True)  # warm
+    col = run_scene(declared("slope"), *col_args[:2], cells=cells, committed=True)
+    one = walls[1]
+    return {
+        "plane_point_updates_per_s": updates[1],
+        "plane_point_updates_per_s_2_threads": updates.get(2),
+        "plane_parallel_efficiency": one / (2 * walls[2]) if 2 in walls else None,
+        "plane_cost_per_column_vs_1d": (one / columns) / col.wall_seconds,
+        "plane": {"cells": cells, "columns": columns, "t_end": t_end,
+                  "material_points": int(r.x[0].size), "steps": r.steps,
+                  "seconds_1_thread": one, "seconds_2_threads": walls.get(2),
+                  "column_seconds": col.wall_seconds, "column_steps": col.steps},
+    }  # fmt: skip
+
+
 def run(quick: bool = False) -> dict:
     """Every peer, in one process, and the generated kernel's speed over each."""
     out: dict = {"cpu_count": os.cpu_count()}
@@ -232,7 +276,9 @@ def run(quick: bool = False) -> dict:
         out.update(matched_mol(cells=25, t_end=2.0, ref_cells=200, mol_cells=(25, 50),
                                rtols=(1e-3,)))  # fmt: skip
         out.update(parallel_efficiency(n_cases=4))
+        out.update(plane_speed(cells=9, t_end=2.0))
     else:
+        out.update(plane_speed())
         out.update(kernel_speed())
         out.update(matched_mol())
         out.update(parallel_efficiency())
@@ -260,6 +306,8 @@ def run(quick: bool = False) -> dict:
             else None
         ),
         "parallel_efficiency": out["parallel_efficiency"],
+        "plane_parallel_efficiency": out["plane_parallel_efficiency"],
+        "plane_cost_per_column_vs_1d": out["plane_cost_per_column_vs_1d"],
     }
     out["ratios"] = ratios
     return out

@@ -1,0 +1,47 @@
+"""The incline's subcommand: incline."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+
+def cmd_incline(args: argparse.Namespace) -> int:
+    from natmetric.scenes.incline.flow import run_incline
+    from natmetric.studies.dataset import check_output
+
+    if args.out:  # checked before anything runs
+        check_output(args.out, (".nc",), "--out")
+    result = run_incline(args.h, args.length, args.gravity, args.angle, args.yield_,
+                         kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
+                         samples=args.samples)  # fmt: skip
+    if args.out:
+        from natmetric.studies.dataset import to_netcdf
+
+        to_netcdf(result.to_dataset(), args.out)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key:>26}: {value}")
+    return 0 if summary["status"] == "ok" else 3
+
+
+def add_commands(sub) -> None:
+    """Add ``incline`` to the command line's subparsers."""
+    from natmetric.scenes.incline.params import PARAMS
+    from natmetric.studies.flags import param_arguments
+    from natmetric.studies.plane import DEFAULT_SAMPLES, MAX_CELLS_2D, MIN_CELLS_2D
+
+    ic = sub.add_parser("incline", help="a finite layer on an incline thins until it stops at "
+                                        "its yield thickness")  # fmt: skip
+    param_arguments(ic, PARAMS, PARAMS)
+    ic.add_argument("--cells", type=int, default=8,
+                    help=f"grid cells across the thickness, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
+                         "(default 8)")  # fmt: skip
+    ic.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
+                    help=f"output times (default {DEFAULT_SAMPLES})")
+    ic.add_argument("--out", help="write the run as a netCDF file")
+    ic.add_argument("--json", action="store_true", help="print one JSON object")
+    ic.set_defaults(func=cmd_incline, flag_aliases={"yield": "yield_"})

@@ -1,0 +1,107 @@
+"""The finite layer on an incline run to arrest, beside its yield thickness.
+
+Far from its ends a layer on an incline is a uniform layer: it stops where the
+wall stress rho G_x h falls to the yield stress in shear tau_Y
+(natmetric.studies.plane.shear_yield_stress), at H_f = tau_Y / (rho G_x) with
+G_x = g sin theta: the "freezing at a finite thickness" of the paper's
+introduction (the shallow arrested shapes with their end caps: Hogg & Matson
+2009, J. Non-Newtonian Fluid Mech. 158, 101).  :func:`run_incline` integrates the
+declared scene (natmetric.scenes.incline.declaration) through the driver and
+reports the thickness of the middle third of the layer (the mean height of its
+free surface there) against H_f, the layer's ends, and how fast it still moves.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from natmetric.errors import NatmetricInputError
+from natmetric.studies.plane import shear_yield_stress
+
+#: the part of the deposit where it is uniform: its middle third
+MIDDLE = (1 / 3, 2 / 3)
+
+
+@dataclass
+class InclineResult:
+    """An incline run and its thickness far from its ends against H_f."""
+
+    run: object
+    h_f: float
+    thickness: np.ndarray
+    ends: np.ndarray
+
+    def summary(self) -> dict:
+        """The JSON object of ``natmetric incline --json``."""
+        from natmetric.numerics.windows import finite_or_none
+
+        k = self.run.reached - 1
+        h = float(self.thickness[k])
+        return {**self.run.summary(), "yield_thickness": self.h_f,
+                "thickness": finite_or_none(h),
+                "thickness_error": finite_or_none(h / self.h_f - 1),
+                "tail": finite_or_none(float(self.ends[k, 0])),
+                "front": finite_or_none(float(self.ends[k, 1])),
+                "final_speed": finite_or_none(float(self.run.max_speed[k]))}  # fmt: skip
+
+    def to_dataset(self, material=None, density: float | None = None):
+        """The run's Dataset with the thickness history and H_f."""
+        return self.run.to_dataset(material, density, values=self.summary(),
+                                   series={"thickness_history": self.thickness})  # fmt: skip
+
+
+def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
+    """(thickness of the middle third, tail, front) of a layer of material points at x, z
+    [xi, zeta]: the mean over the middle third of its extent of the top row's edge (each
+    top point plus half its distance to the point below it)."""
+    lo, hi = float(x.min()), float(x.max())
+    a, b = lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
+    top = z[:, -1] + 0.5 * (z[:, -1] - z[:, -2])
+    mid = (x[:, -1] >= a) & (x[:, -1] <= b)
+    return float(np.mean(top[mid])), lo, hi
+
+
+def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
+                angle: float = 0.7854, yield_: float = 0.2, *, kappa: float = 400.0,
+                slip: float = 0.0625, t_end: float = 1000.0, cells: int = 8,
+                samples: int = 100, committed: bool = True) -> InclineResult:  # fmt: skip
+    """Run the layer from rest to ``t_end``; its thickness far from its ends against H_f.
+
+    Parameters
+    ----------
+    h, length : float
+        The layer's thickness H0 and length (l0).
+    gravity, angle : float
+        rho g (S/l0) and the incline's angle theta (rad): the wall stress rho g sin(theta)
+        H0 must lie between tau_Y (else it never flows) and S (else it runs away).
+    yield_, kappa, slip, t_end : float
+        sigma_Y/S, the bulk modulus (S), the slip length (l0), the end (tau0).
+    cells, samples : int
+        Grid cells across H0; output times.
+    """
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane
+
+    sc = declared("incline")
+    vals = sc.values({"h": h, "length": length, "gravity": gravity, "angle": angle,
+                      "yield": yield_, "kappa": kappa, "slip": slip, "t_end": t_end})  # fmt: skip
+    g_x = gravity * math.sin(angle)
+    tau = shear_yield_stress(yield_)
+    if not tau < g_x * h < 1.0:
+        raise NatmetricInputError(
+            f"the wall stress rho G_x H0 = {g_x * h:g} S must lie between the yield stress in "
+            f"shear {tau:g} S and S (below: the layer never flows; above: it runs away)",
+            ("gravity", "angle", "h", "yield"))
+    h_f = tau / g_x
+    reach = 1.5 * length * (h / h_f - 1) + 4 * h  # the layer's growth to H_f, and its caps
+    run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
+                    samples=samples, committed=committed)  # fmt: skip
+    k = run.reached
+    thick = np.full(len(run.times), np.nan)
+    ends = np.full((len(run.times), 2), np.nan)
+    for j in range(k):
+        thick[j], ends[j, 0], ends[j, 1] = middle_thickness(run.x[j], run.z[j])
+    return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends)

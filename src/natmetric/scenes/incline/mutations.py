@@ -1,0 +1,24 @@
+"""The mutations of this scene's code that its tests must catch (tools/mutate.py runs them).
+
+Each is one textual change to one file (paths from the repository root), with the
+reason it matters; ``tests`` are run first.
+"""
+
+MUTATIONS = (
+    {
+        "key": "incline-yield-thickness",
+        "path": "src/natmetric/scenes/incline/flow.py",
+        "old": "h_f = tau / g_x",
+        "new": "h_f = tau / gravity",
+        "reason": "the yield thickness from the whole weight, not its component along the wall",
+        "tests": ("tests/scenes/incline/test_incline.py",),
+    },
+    {
+        "key": "incline-middle",
+        "path": "src/natmetric/scenes/incline/flow.py",
+        "old": "MIDDLE = (1 / 3, 2 / 3)",
+        "new": "MIDDLE = (0.0, 2 / 3)",
+        "reason": "the thickness measured over the thick tail, not away from the ends",
+        "tests": ("tests/scenes/incline/test_incline.py",),
+    },
+)

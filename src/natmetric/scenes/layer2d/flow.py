@@ -1,0 +1,110 @@
+"""The periodic layer on the 2-D solver against the 1-D column of the same slope.
+
+:func:`run_layer2d` integrates the declared layer (natmetric.scenes.layer2d.declaration)
+by the material point method and the same layer as the 1-D slope column (the
+registry's ``slope`` scene, Richtmyer's scheme) through the driver, and compares
+the paper's observables of Fig. E: alpha = -log b_zz at the wall while forced
+(the mean over T*/2 to 3T*/4), the largest residual alpha at t_end, and the
+height of the yield surface at 3T*/4 (where Eps first falls below Y^2 going up
+from the wall).  The 2-D layer's wall value is the straight line through the
+four lowest rows of material points (two grid cells), at z = 0; its uniformity
+in xi is the largest spread of alpha across the label columns.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class LayerComparison:
+    """The 2-D run, the column's and the observables of both."""
+
+    run: object
+    plane: dict
+    column: dict
+
+    def summary(self) -> dict:
+        """The JSON object of ``natmetric layer2d --json``."""
+        from natmetric.numerics.windows import finite_or_none
+
+        out = {**self.run.summary()}
+        for key, value in self.plane.items():
+            ref = self.column.get(key)
+            out[f"{key}_2d"] = finite_or_none(value)
+            out[f"{key}_column"] = finite_or_none(ref)
+            if key != "xi_spread" and ref:
+                out[f"{key}_error"] = finite_or_none(value / ref - 1)
+        return out
+
+
+#: the rows of material points next to the wall whose straight line gives the wall value:
+#: two grid cells (an odd-even pattern between rows averages out)
+WALL_ROWS = 4
+
+
+def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
+    """The field at z = 0 at each sample: the least-squares line through the means over xi
+    of its WALL_ROWS lowest rows of material points, at z = 0."""
+    out = np.full(z.shape[0], np.nan)
+    for k in range(z.shape[0]):
+        zz = z[k, :, :WALL_ROWS].mean(axis=0)
+        ff = field[k, :, :WALL_ROWS].mean(axis=0)
+        if np.isfinite(zz).all() and np.isfinite(ff).all():
+            _, intercept = np.polyfit(zz, ff, 1)
+            out[k] = intercept
+    return out
+
+
+def _yield_height(zeta: np.ndarray, eps: np.ndarray, yield_: float) -> float:
+    """The lowest height above which Eps <= Y^2 (the yield surface), interpolated."""
+    above = np.nonzero(eps <= yield_ * yield_)[0]
+    if len(above) == 0:
+        return float(zeta[-1])
+    j = int(above[0])
+    if j == 0:
+        return 0.0
+    e0, e1 = eps[j - 1] - yield_**2, eps[j] - yield_**2
+    return float(zeta[j - 1] + (zeta[j] - zeta[j - 1]) * e0 / (e0 - e1))
+
+
+def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
+                t_star: float = 100.0, *, columns: int = 8, cells: int = 45,
+                kappa: float = 50.0, t_end: float = 200.0,
+                committed: bool = True) -> LayerComparison:  # fmt: skip
+    """The layer on ``columns`` label columns of ``cells`` cells across H, and the column."""
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane
+    from natmetric.studies.run import run
+
+    sc = declared("layer2d")
+    vals = sc.values({"h": h, "width": h / cells * columns, "forcing": forcing, "yield": yield_,
+                      "t_star": t_star, "kappa": kappa, "t_end": t_end})  # fmt: skip
+    samples = round(t_end)  # one sample per tau0: the forcing window holds 25 or more
+    r = run_plane(sc, vals, t_end, cells=cells, samples=samples, committed=committed)
+    t = r.times
+    alpha = -np.log(r.fields["bzz"])
+    wall = wall_values(r.z, alpha)
+    window = (t >= t_star / 2) & (t <= 0.75 * t_star)
+    k = r.reached - 1
+    k34 = int(np.argmin(np.abs(t - 0.75 * t_star)))
+    eps = (r.fields["bxx"][k34] + r.fields["bzz"][k34] - 2).mean(axis=0)
+    plane = {"alpha_wall_forced": float(np.mean(wall[window])),
+             "alpha_max_residual": float(np.max(alpha[k].mean(axis=0))),
+             "yield_height": _yield_height(r.z[k34].mean(axis=0), eps, yield_),
+             "xi_spread": float(np.nanmax(np.ptp(alpha[: k + 1], axis=1)))}  # fmt: skip
+    col = run(declared("slope"), {"h": h, "forcing": forcing, "yield": yield_,
+                                  "t_star": t_star}, t_end=t_end, cells=cells, committed=True)
+    ct, cq = col.times, col.samples
+    cz = col.zeta
+    cwin = (ct >= t_star / 2) & (ct <= 0.75 * t_star)
+    c34 = int(np.argmin(np.abs(ct - 0.75 * t_star)))
+    c_alpha = cq[:, 0, :]
+    c_sigma = cq[:, 1, :]
+    c_eps = 2 * np.cosh(c_alpha[c34]) - 2 + c_sigma[c34] ** 2 * np.exp(c_alpha[c34])
+    column = {"alpha_wall_forced": float(np.mean(c_alpha[cwin, 0])),
+              "alpha_max_residual": float(np.max(c_alpha[-1])),
+              "yield_height": _yield_height(cz, c_eps, yield_)}  # fmt: skip
+    return LayerComparison(run=r, plane=plane, column=column)

@@ -1,0 +1,421 @@
+"""Integrating a 2-D label scene: its particles, its run and its result.
+
+:func:`run_plane` fills the label rectangle 0 <= xi <= L, 0 <= zeta <= H of a
+declared 2-D scene with material points (PPC x PPC per grid cell, each a label),
+lays the background grid over the reach of the flow and integrates it through
+the driver (natmetric.studies.driver.integrate_plane) with the scene's generated
+kernel (natmetric.numerics.mpm).  At each output time it keeps every particle's
+position and fields, and the free surface h(x, t): the top of the paste over
+bins of one grid cell, from the label rectangle's top row (the free surface).
+The result reports how the run ended (``ok``,
+``non-finite``, or ``unresolved`` with when, where and why), the largest strain
+reached, the area's drift, the largest |J - 1| and the energy budget, and gives
+the fields as an xarray Dataset on (time, xi, zeta).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from natmetric.declaration.scene import Scene
+from natmetric.errors import NatmetricInputError
+from natmetric.numerics.problem import OK, STATUS, UNRESOLVED
+from natmetric.params import check_number
+
+#: material points per grid cell along each direction
+PPC = 2
+#: grid cells across the height H (default) and the range accepted
+DEFAULT_CELLS_2D, MIN_CELLS_2D, MAX_CELLS_2D = 16, 4, 256
+#: the Courant number of the material point method (of the fastest, the pressure, wave)
+MPM_CFL = 0.3
+#: |J - 1| beyond which the paste is no longer nearly incompressible: unresolved
+J_TOLERANCE = 0.1
+#: the most particles a run may carry (memory: a few hundred bytes each, per sample)
+MAX_PARTICLES = 400_000
+#: output times per run (default)
+DEFAULT_SAMPLES = 100
+#: why a run was unresolved, by natmetric.numerics.mpm's reason codes
+REASONS = {1: "|J - 1| passed the weak compressibility's tolerance (the pressure waves no "
+              "longer hold the paste incompressible: raise kappa or refine)",
+           2: "a particle left the grid (give the flow more reach)"}  # fmt: skip
+
+
+@dataclass
+class PlaneRun:
+    """A 2-D run: how it ended, its samples and its diagnostics (see the module docstring).
+
+    ``times`` [k]; ``x``, ``z`` [k, i, j] the positions of the particle of labels
+    (xi_i, zeta_j); ``fields`` {name: [k, i, j]} (b's components); ``surface`` [k, m]
+    the free surface h on the bins ``bins``; ``kinetic``, ``elastic``, ``volumetric``
+    [k] and ``budget`` (work, plastic, bulk, wall) at the end; ``unresolved`` says when,
+    where and why (empty when resolved).
+    """
+
+    scene: Scene
+    params: dict
+    status: str
+    times: np.ndarray
+    xi: np.ndarray
+    zeta: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    fields: dict
+    surface: np.ndarray
+    bins: np.ndarray
+    kinetic: np.ndarray
+    elastic: np.ndarray
+    volumetric: np.ndarray
+    area: np.ndarray
+    j_error: np.ndarray
+    max_stretch: np.ndarray
+    max_speed: np.ndarray
+    budget: np.ndarray
+    cells: int
+    dx: float
+    steps: int
+    wall_seconds: float
+    unresolved: str = ""
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def reached(self) -> int:
+        """The number of samples the run reached."""
+        return int(np.sum(np.isfinite(self.kinetic)))
+
+    def largest_strain(self) -> float:
+        """The largest principal stretch lambda of F reached, as the shear lambda - 1/lambda
+        (for simple shear, its amount gamma)."""
+        lam = float(np.nanmax(self.max_stretch))
+        return lam - 1.0 / lam
+
+    def energy_residual(self) -> float:
+        """What is left of the energy balance at the end over the work of the body force:
+        the transfers' numerical dissipation (0 for an exact scheme)."""
+        k = self.reached - 1
+        work, plastic, bulk, wall = self.budget[:4]
+        stored = self.kinetic[k] + self.elastic[k] + self.volumetric[k] - (
+            self.kinetic[0] + self.elastic[0] + self.volumetric[0])
+        return float((work - plastic - bulk - wall - stored) / work) if work else 0.0
+
+    def summary(self) -> dict:
+        """Plain numbers (JSON): how the run ended and its diagnostics."""
+        from natmetric.numerics.windows import finite_or_none
+
+        k = self.reached - 1
+        return {
+            "scene": self.scene.name,
+            "status": self.status,
+            "unresolved": self.unresolved or None,
+            "t_reached": finite_or_none(self.times[k]),
+            "cells": self.cells,
+            "particles": int(self.x[0].size),
+            "steps": self.steps,
+            "largest_strain": finite_or_none(self.largest_strain()),
+            "peak_speed": finite_or_none(float(self.budget[4])),
+            "area_drift": finite_or_none(abs(self.area[k] / self.area[0] - 1)),
+            "max_j_error": finite_or_none(float(np.nanmax(self.j_error))),
+            "energy_residual": finite_or_none(self.energy_residual()),
+            "wall_seconds": round(self.wall_seconds, 3),
+            **self.extra,
+        }
+
+    def to_dataset(self, material=None, density: float | None = None, *,
+                   values: dict | None = None, series: dict | None = None):  # fmt: skip
+        """The samples as a CF-1.10 xarray Dataset: positions x, z and b's components on
+        (time, xi, zeta), the free surface h on (time, x_bin), the energies, area and
+        largest |J - 1| on time, the summary's numbers as results; SI forms beside the
+        model quantities when ``material`` is given (natmetric.studies.dataset.finish);
+        a scene adds its own results ``values`` and histories ``series`` {name: [time]}
+        (named in PLANE_INFO)."""
+        import xarray as xr
+
+        from natmetric.studies.dataset import finish, info, provenance, results
+
+        k = self.reached
+        dims = ("time", "xi", "zeta")
+        known = {**PLANE_INFO, **{n: (f"{n}: {desc}", "1") for n, desc in
+                                  (("bxx", "natural left tensor b_xx"),
+                                   ("bzz", "natural left tensor b_zz"),
+                                   ("bxz", "natural left tensor b_xz"))}}  # fmt: skip
+        data = {"x": (dims, self.x[:k], info("x", known)),
+                "z": (dims, self.z[:k], info("z", known))}  # fmt: skip
+        for name, field_values in self.fields.items():
+            data[name] = (dims, field_values[:k], info(name, known))
+        data["h"] = (("time", "x_bin"), self.surface[:k], info("h", known))
+        for name in ("kinetic", "elastic", "volumetric"):
+            data[f"{name}_energy"] = ("time", getattr(self, name)[:k],
+                                      info(f"{name}_energy", known))  # fmt: skip
+        data["area"] = ("time", self.area[:k], info("area", known))
+        data["j_error"] = ("time", self.j_error[:k], info("j_error", known))
+        for name, history in (series or {}).items():
+            data[name] = ("time", np.asarray(history[:k], dtype=float), info(name, known))
+        coords = {"time": ("time", self.times[:k], info("time")),
+                  "xi": ("xi", self.xi, info("xi", known)),
+                  "zeta": ("zeta", self.zeta, info("zeta")),
+                  "x_bin": ("x_bin", self.bins + 0.5 * self.dx, info("x_bin", known))}  # fmt: skip
+        values = {n: v for n, v in {**self.summary(), **(values or {})}.items()
+                  if isinstance(v, int | float) and not isinstance(v, bool)
+                  and n not in ("wall_seconds", "cells", "steps")}  # fmt: skip
+        more, scalars = results(values, known)
+        attrs = {**provenance(self.scene.name, self.params), "status": self.status,
+                 "method": "material point method (MLS-MPM with APIC transfers, J-bar)",
+                 **more}  # fmt: skip
+        if self.unresolved:
+            attrs["unresolved"] = self.unresolved
+        ds = xr.Dataset({**data, **scalars}, coords=coords, attrs=attrs)
+        return finish(ds, material, density)
+
+
+#: long_name and model unit of a 2-D run's variables (natmetric.studies.dataset.info)
+PLANE_INFO = {
+    "x": ("position x of the material point", "l0"),
+    "z": ("position z of the material point (height above the wall)", "l0"),
+    "xi": ("label xi (the position x at t = 0)", "l0"),
+    "x_bin": ("position x of the free-surface bin's centre", "l0"),
+    "h": ("free surface h(x, t): the top of the paste", "l0"),
+    "kinetic_energy": ("kinetic energy per unit width", "S l0^2"),
+    "elastic_energy": ("elastic energy per unit width", "S l0^2"),
+    "volumetric_energy": ("energy of the bulk modulus's compression per unit width",
+                          "S l0^2"),
+    "area": ("area of the paste (volume per unit width)", "l0^2"),
+    "j_error": ("largest |J - 1|, J = det F the volume ratio", "1"),
+    "t_reached": ("time the run reached", "tau0"),
+    "largest_strain": ("largest strain reached, lambda - 1/lambda of the largest principal "
+                       "stretch", "1"),
+    "peak_speed": ("largest speed of the paste at any step", "l0/tau0"),
+    "area_drift": ("relative change of the area over the run", "1"),
+    "max_j_error": ("largest |J - 1| over the samples", "1"),
+    "energy_residual": ("energy balance residual over the work of the body force", "1"),
+    "particles": ("number of material points", "1"),
+    "runout": ("runout x_f: the front of the deposit", "l0"),
+    "runout_theory": ("runout of the arrested state, lubrication theory", "l0"),
+    "runout_error": ("relative error of the runout against lubrication theory", "1"),
+    "height": ("largest height h_max of the deposit", "l0"),
+    "height_theory": ("largest height of the arrested state, lubrication theory", "l0"),
+    "height_error": ("relative error of h_max against lubrication theory", "1"),
+    "aspect": ("final aspect ratio h_max / x_f", "1"),
+    "reynolds": ("Reynolds number rho U H0 / eta_p of the fastest motion", "1"),
+    "bn": ("Bingham number tau_Y / (rho g H0)", "1"),
+    "runout_extrapolated": ("runout extrapolated to arrest, x_inf of x_inf - c t^-p", "l0"),
+    "runout_extrapolated_error": ("relative error of the extrapolated runout against "
+                                  "lubrication theory", "1"),
+    "approach_exponent": ("exponent p of the approach to arrest, x_inf - c t^-p", "1"),
+    "yield": ("yield stress sigma_Y", "S"),
+    "runout_history": ("runout x_f(t): the front of the deposit", "l0"),
+    "height_history": ("largest height h_max(t) of the deposit", "l0"),
+    "thickness": ("thickness of the middle third of the layer at the end", "l0"),
+    "thickness_history": ("thickness of the middle third of the layer", "l0"),
+    "yield_thickness": ("yield thickness H_f = tau_Y / (rho G_x)", "l0"),
+    "thickness_error": ("relative error of the thickness against H_f", "1"),
+    "tail": ("upslope end of the layer", "l0"),
+    "front": ("downslope end of the layer", "l0"),
+    "final_speed": ("largest speed of the paste at the end", "l0/tau0"),
+}  # fmt: skip
+
+
+def shear_yield_stress(yield_: float) -> float:
+    """The stress at which steady simple shear of the 2-D model stops, tau_Y / S, for
+    Y = sigma_Y/S: the flowing state b_zz = K = sqrt(1 - s^2) reaches Eps = Y^2 at
+    s = Y sqrt(4 + Y^2)/(2 + Y^2), slightly below Y (tested against the steady state of a
+    generated point law)."""
+    y2 = yield_ * yield_
+    return yield_ * math.sqrt(4.0 + y2) / (2.0 + y2)
+
+
+def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float]):
+    """The material points filling the label rectangle and the grid over the reach."""
+    from natmetric.numerics.problem import PlaneGrid, PlaneParticles
+
+    H, L = vals[scene.depth], vals[scene.width]
+    dx = H / cells
+    nx, nz = max(1, round(PPC * L / dx)), PPC * cells
+    if nx * nz > MAX_PARTICLES:
+        raise NatmetricInputError(
+            f"{nx * nz} material points (width/h = {L / H:g} at {cells} cells) exceed "
+            f"{MAX_PARTICLES}: use fewer cells", ("cells",))
+    sx, sz = L / nx, H / nz
+    xi = (np.arange(nx) + 0.5) * sx
+    zeta = (np.arange(nz) + 0.5) * sz
+    X, Z = np.meshgrid(xi, zeta, indexing="ij")
+    n = nx * nz
+    periodic = bool(kernel.PERIODIC)
+    if periodic:
+        cells_x = L / dx
+        if abs(cells_x - round(cells_x)) > 1e-9:
+            raise NatmetricInputError(
+                f"a periodic scene's width is a whole number of cells: width/h * cells = "
+                f"{cells_x:g}", ("width", "cells"))
+        x_lo, x_hi, nxper = 0.0, L, round(cells_x)
+    else:
+        x_lo = 0.0 if kernel.SYMMETRY else -reach[0]
+        x_hi, nxper = L + reach[0], 0
+    z_hi = H + reach[1]
+    ngx = round((x_hi - x_lo) / dx) + 7
+    ngz = round(z_hi / dx) + 7
+    threads = _threads()
+    kappa = vals.get("kappa")
+    if kappa is None:
+        raise NatmetricInputError(f"scene {scene.name}: a 2-D scene declares the bulk modulus "
+                                  "kappa (its pressure)", ("kappa",))  # fmt: skip
+    walls = np.zeros((2, 3))
+    kinds = [0, 0]
+    p_scene = [vals[n] for n in scene.params]
+    for comp, kind, a, c, e in kernel.wall_conditions(np.array(p_scene)):
+        kinds[comp] = kind
+        walls[comp] = (a, c, e)
+    zeta_b = 0.25 * math.sqrt(kappa + 1.0) * dx  # damps the pressure waves at the grid scale
+    geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi])
+    conf = np.array([int(periodic), nxper, kinds[0], kinds[1], int(bool(kernel.SYMMETRY)),
+                     threads], dtype=np.int64)  # fmt: skip
+    q = np.zeros((n, 3))
+    q[:, 0] = q[:, 1] = 1.0
+    F = np.zeros((n, 4))
+    F[:, 0] = F[:, 3] = 1.0
+    V = np.full(n, sx * sz)
+    parts = PlaneParticles(x=np.stack([X.ravel(), Z.ravel()], axis=1), v=np.zeros((n, 2)),
+                           C=np.zeros((n, 4)), q=q, J=np.ones(n), F=F, m=V.copy(), V=V)
+    grid = PlaneGrid(nodes=np.zeros((threads, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
+                     cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls)
+    return parts, grid, xi, zeta, dx, (sx, sz), (x_lo, x_hi)
+
+
+def _threads() -> int:
+    try:
+        import numba
+
+        return int(numba.get_num_threads())
+    except ImportError:  # pragma: no cover - numba is a core dependency
+        return 1
+
+
+def _stretch(F: np.ndarray) -> float:
+    """The largest principal stretch over the particles' deformation gradients."""
+    a, b, c, d = F[:, 0], F[:, 1], F[:, 2], F[:, 3]
+    s = a * a + b * b + c * c + d * d
+    det = a * d - b * c
+    lam2 = 0.5 * (s + np.sqrt(np.maximum(s * s - 4 * det * det, 0.0)))
+    return float(np.sqrt(lam2.max()))
+
+
+def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int | None = None,
+              reach: tuple[float, float] | None = None, samples: int = DEFAULT_SAMPLES,
+              spec_text: str = "", committed: bool = False) -> PlaneRun:  # fmt: skip
+    """Integrate a 2-D label scene from rest to ``t_end`` (see the module docstring).
+
+    Parameters
+    ----------
+    scene, vals : Scene, dict
+        The declaration and its checked parameter values.
+    t_end : float
+        End time (tau0).
+    cells : int, optional
+        Grid cells across the height H (default 16), PPC x PPC material points each.
+    reach : (float, float), optional
+        How far the grid extends beyond the label rectangle along x (on each free
+        side) and above it (l0); default (2 L, H / 2).
+    samples : int
+        Output times, evenly spaced over [0, t_end].
+    """
+    from natmetric.declaration.registry import committed_kernel
+    from natmetric.studies.driver import PlaneSetup, integrate_plane
+
+    cells = DEFAULT_CELLS_2D if cells is None else cells
+    if not isinstance(cells, int) or not MIN_CELLS_2D <= cells <= MAX_CELLS_2D:
+        raise NatmetricInputError(f"cells must be an integer in [{MIN_CELLS_2D}, "
+                                  f"{MAX_CELLS_2D}], got {cells!r}", ("cells",))  # fmt: skip
+    samples = int(check_number("samples", samples, "[2, 100000]", ""))
+    H, L = vals[scene.depth], vals[scene.width]
+    reach = reach or (2.0 * L, 0.5 * H)
+    for k, r in enumerate(reach):
+        check_number(("reach_x", "reach_z")[k], r, "> 0", "l0")
+    if kernel is None:
+        if committed:
+            kernel = committed_kernel(scene).module
+        else:
+            from natmetric.codegen.build import build
+
+            kernel = build(scene, spec_text)
+    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells,
+                                                                   reach)  # fmt: skip
+    p_scene = np.array([vals[n] for n in scene.params], dtype=float)
+    forcing = _forcing(scene, vals)
+    times = np.linspace(0.0, t_end, samples + 1)
+    nx, nz = len(xi), len(zeta)
+    bins = np.arange(x_lo, x_hi + dx, dx)
+    keep = {name: np.full((samples + 1, nx, nz), np.nan)
+            for name in ("x", "z", "bxx", "bzz", "bxz")}  # fmt: skip
+    diag = {name: np.full(samples + 1, np.nan) for name in
+            ("kinetic", "elastic", "volumetric", "area", "j_error", "max_stretch",
+             "max_speed")}  # fmt: skip
+    surface = np.full((samples + 1, len(bins)), np.nan)
+    kappa = vals["kappa"]
+
+    def look(k: int, P) -> None:
+        keep["x"][k] = P.x[:, 0].reshape(nx, nz)
+        keep["z"][k] = P.x[:, 1].reshape(nx, nz)
+        for f, name in enumerate(("bxx", "bzz", "bxz")):
+            keep[name][k] = P.q[:, f].reshape(nx, nz)
+        diag["kinetic"][k] = 0.5 * float(np.sum(P.m * (P.v**2).sum(axis=1)))
+        diag["elastic"][k] = float(np.sum(P.V * 0.5 * (P.q[:, 0] + P.q[:, 1] - 2.0)))
+        diag["volumetric"][k] = float(np.sum(P.V * 0.5 * kappa * (P.J - 1.0) ** 2))
+        diag["area"][k] = float(np.sum(P.V * P.J))
+        diag["j_error"][k] = float(np.max(np.abs(P.J - 1.0)))
+        diag["max_stretch"][k] = _stretch(P.F)
+        diag["max_speed"][k] = float(np.sqrt((P.v**2).sum(axis=1).max()))
+        surface[k] = free_surface(keep["x"][k], keep["z"][k], bins, dx)
+
+    setup = PlaneSetup(kernel=kernel, particles=parts, grid=grid, p=p_scene, times=times,
+                       forcing=forcing)
+    traj = integrate_plane(setup, look)
+    unresolved = ""
+    if traj.status == UNRESOLVED:
+        p, why = traj.report
+        unresolved = (f"at t = {traj.t:.6g} tau0, the particle of labels (xi, zeta) = "
+                      f"({labels_of(xi, zeta, p)}) at (x, z) = ({parts.x[p, 0]:.4g}, "
+                      f"{parts.x[p, 1]:.4g}): {REASONS.get(why, 'unknown')}")  # fmt: skip
+    elif traj.status != OK:
+        unresolved = f"stopped at t = {traj.t:.6g} tau0: {STATUS[traj.status]}"
+    return PlaneRun(scene=scene, params=dict(vals), status=STATUS[traj.status], times=times,
+                    xi=xi, zeta=zeta, x=keep["x"], z=keep["z"],
+                    fields={n: keep[n] for n in ("bxx", "bzz", "bxz")}, surface=surface,
+                    bins=bins, kinetic=diag["kinetic"], elastic=diag["elastic"],
+                    volumetric=diag["volumetric"], area=diag["area"], j_error=diag["j_error"],
+                    max_stretch=diag["max_stretch"], max_speed=diag["max_speed"],
+                    budget=traj.budget, cells=cells, dx=dx,
+                    steps=traj.steps, wall_seconds=traj.wall_seconds,
+                    unresolved=unresolved)  # fmt: skip
+
+
+def labels_of(xi: np.ndarray, zeta: np.ndarray, p: int) -> str:
+    """The labels of particle ``p`` (particles are numbered with zeta fastest)."""
+    i, j = divmod(p, len(zeta))
+    return f"{xi[i]:.4g}, {zeta[j]:.4g}"
+
+
+def _forcing(scene: Scene, vals: dict):
+    """The schedule of the body force (its switch-off time exact: the steps end on it)."""
+    from natmetric.studies.driver import Forcing
+
+    sch = scene.schedule
+    kind = {"always": "step", "step": "step", "sine": "sine", "formula": "formula"}[sch.kind]
+    off = vals[sch.off] if sch.off and sch.kind != "always" else math.inf
+    omega = vals[sch.omega] if sch.omega else 0.0
+    return Forcing(kind, (off, omega, *(vals[n] for n in scene.params)))
+
+
+def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
+    """h on the bins (their left edges, ``width`` wide: one grid cell) from the label
+    rectangle's top row zeta = H, the free surface: each top material point's edge, its
+    centre plus half its distance to the point below it (so the layer's own vertical
+    spacing, however it has thinned), the highest in each bin; 0 where there is none.
+    ``x``, ``z`` [xi, zeta] are the material points by label."""
+    top_x = x[:, -1]
+    top = z[:, -1] + 0.5 * (z[:, -1] - z[:, -2]) if z.shape[1] > 1 else z[:, -1]
+    idx = np.floor((top_x - bins[0]) / width).astype(int)
+    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(top)
+    h = np.zeros(len(bins))
+    np.maximum.at(h, idx[ok], top[ok])
+    return h

@@ -1,0 +1,42 @@
+"""natmetric.scenes.incline: a finite layer on an incline thins toward its yield thickness."""
+
+import json
+
+import numpy as np
+import pytest
+
+from natmetric.cli import main
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes.incline.flow import middle_thickness, run_incline
+from natmetric.studies.plane import shear_yield_stress
+
+
+def test_the_layer_elongates_and_thins_keeping_its_area():
+    r = run_incline(t_end=15.0, cells=4, samples=5)
+    s = r.summary()
+    assert s["status"] == "ok" and s["area_drift"] < 1e-3
+    g_x = 0.5657 * np.sin(0.7854)
+    assert s["yield_thickness"] == pytest.approx(shear_yield_stress(0.2) / g_x)
+    assert s["front"] > 8.5 and r.thickness[-1] < r.thickness[0]  # it flows downhill, thins
+    assert r.thickness[0] == pytest.approx(1.0, abs=1e-9)  # the top edge of the layer at rest
+    ds = r.to_dataset()
+    assert ds["thickness_history"].dims == ("time",) and float(ds["yield_thickness"]) > 0
+
+
+def test_the_middle_third_is_measured_away_from_the_ends():
+    x = np.tile(np.linspace(0, 9, 10)[:, None], (1, 4))
+    z = np.tile(np.linspace(0.1, 0.7, 4)[None, :], (10, 1))  # rows 0.2 apart: edge 0.8
+    z[0] *= 3  # a thick tail outside the middle third does not count
+    h, lo, hi = middle_thickness(x, z)
+    assert (h, lo, hi) == pytest.approx((0.8, 0.0, 9.0))
+
+
+def test_a_layer_that_cannot_flow_or_would_run_away_is_refused(capsys):
+    with pytest.raises(NatmetricInputError, match="never flows"):
+        run_incline(yield_=0.5)
+    with pytest.raises(NatmetricInputError, match="runs away"):
+        run_incline(h=3.0)
+    assert main(["incline", "--angle", "2"]) == 2
+    assert "--angle" in capsys.readouterr().err
+    assert main(["incline", "--t-end", "2", "--cells", "4", "--samples", "2", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["status"] == "ok"
