@@ -47,6 +47,12 @@ ALWAYS = {
     "slope3d": {"--h", "--t-star", "--t-end", "--cells", "--accuracy", "--cfl", "--omega",
                 "--table", "--json"},
     "couette": {"--h", "--speed", "--yield", "--t-end", "--cells", "--json"},
+    "slump": {"--kappa", "--slip", "--t-end", "--cells", "--samples", "--fit", "--out",
+              "--figure", "--json"},
+    "incline": {"--h", "--length", "--gravity", "--angle", "--yield", "--kappa", "--slip",
+                "--t-end", "--cells", "--samples", "--out", "--json"},
+    "layer2d": {"--h", "--forcing", "--yield", "--t-star", "--kappa", "--t-end", "--cells",
+                "--columns", "--json"},
 }  # fmt: skip
 for _protocol, _own in {"flow-curve": {"--rates"}, "startup": {"--rate", "--t-end"},
                         "creep": {"--stress", "--t-end"},
@@ -63,6 +69,10 @@ MAP = ["crack-map", "--dry-rate", "0.01", "--strength", "0.3", "--out", "{tmp}/m
 SL = ["slope", "--h", "1", "--forcing", "0.6", "--yield", "0.3"]
 #: (command, flag, argv, words of the one-line error): the flag does nothing there
 IDLE = [
+    *[("slump", flag, ["slump", "--fit", FIT, flag, "1"], f"{flag} does nothing with --fit")
+      for flag in ("--h", "--width", "--gravity", "--yield")],
+    *[("slump", flag, ["slump", flag, "1"], f"{flag} does nothing without --fit")
+      for flag in ("--density", "--height-m", "--half-width-m")],
     ("verify", "--topic", ["verify", "--list", "--topic", "slope"],
      "--topic does nothing with --list"),
     ("verify", "--latex", ["verify", "--brief", "--latex"], "--latex does nothing with --brief"),

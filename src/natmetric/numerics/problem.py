@@ -113,6 +113,24 @@ OdeProblem.__doc__ = """What a homogeneous (0-D) run holds fixed: the step, the 
 on and off with the forcing schedule (as in :class:`ColumnProblem`), the
 sampling interval in steps and the runaway limit."""
 
+#: 2-D label scenes (natmetric.numerics.mpm): material points per grid cell along each
+#: direction; grid cells across the height (default, and the range accepted); the
+#: Courant number of the fastest (the pressure) wave; the most material points of a run
+#: (memory: a few hundred bytes each, per sample); output times per run (default)
+PPC = 2
+DEFAULT_CELLS_2D, MIN_CELLS_2D, MAX_CELLS_2D = 16, 4, 256
+MPM_CFL = 0.3
+MAX_PARTICLES = 400_000
+DEFAULT_SAMPLES = 100
+#: below this many material points a 2-D run uses one thread: each step opens two short
+#: parallel regions, whose start and barriers cost more than the work they share
+#: (measured by `natmetric bench`: 2 threads were slower than 1 at 1440 points)
+PARALLEL_MIN_POINTS = 50_000
+#: the grids the particles are scattered into, summed after (one per thread, at most this
+#: many threads sharing the scatter): fixed, so that a run's numbers do not depend on how
+#: many threads ran it
+P2G_CHUNKS = 2
+
 #: A 2-D label scene's material points (natmetric.numerics.mpm): positions x [n, 2],
 #: velocities v [n, 2], affine velocity fields C [n, 4] (APIC; the velocity gradient),
 #: the fields q [n, 3] (b_xx, b_zz, b_xz), the volume ratio J [n], the deformation
@@ -121,7 +139,7 @@ PlaneParticles = namedtuple("PlaneParticles", "x v C q J F m V")
 #: Its background grid: mass and momentum per thread ``nodes`` [threads, nx, nz, 3],
 #: the node velocities ``velocity`` [nx, nz, 2], the cells' J-bar sums ``cells``
 #: [nx, nz, 2]; ``geom`` (dx, x_lo, kappa, zeta_b, cfl, j_tol, z_hi, x_hi), ``conf``
-#: (periodic, periodic cells, the wall's kinds for U and W, symmetry, threads) and the
+#: (periodic, periodic cells, the wall's kinds for U and W, symmetry, P2G_CHUNKS) and the
 #: wall conditions ``walls`` [2, 3] (a, c, e of a f + c f' + e = 0 for U and W).
 PlaneGrid = namedtuple("PlaneGrid", "nodes velocity cells geom conf walls")
 #: What a 2-D run reads and records: the scene's parameters ``p``, its schedule (the

@@ -17,26 +17,32 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from natmetric.declaration.scene import Scene
 from natmetric.errors import NatmetricInputError
-from natmetric.numerics.problem import OK, STATUS, UNRESOLVED
+from natmetric.numerics.problem import (
+    DEFAULT_CELLS_2D,
+    DEFAULT_SAMPLES,
+    MAX_CELLS_2D,
+    MAX_PARTICLES,
+    MIN_CELLS_2D,
+    MPM_CFL,
+    OK,
+    P2G_CHUNKS,
+    PARALLEL_MIN_POINTS,
+    PPC,
+    STATUS,
+    UNRESOLVED,
+)
 from natmetric.params import check_number
 
-#: material points per grid cell along each direction
-PPC = 2
-#: grid cells across the height H (default) and the range accepted
-DEFAULT_CELLS_2D, MIN_CELLS_2D, MAX_CELLS_2D = 16, 4, 256
-#: the Courant number of the material point method (of the fastest, the pressure, wave)
-MPM_CFL = 0.3
+if TYPE_CHECKING:
+    from natmetric.declaration.scene import Scene
+
 #: |J - 1| beyond which the paste is no longer nearly incompressible: unresolved
 J_TOLERANCE = 0.1
-#: the most particles a run may carry (memory: a few hundred bytes each, per sample)
-MAX_PARTICLES = 400_000
-#: output times per run (default)
-DEFAULT_SAMPLES = 100
 #: why a run was unresolved, by natmetric.numerics.mpm's reason codes
 REASONS = {1: "|J - 1| passed the weak compressibility's tolerance (the pressure waves no "
               "longer hold the paste incompressible: raise kappa or refine)",
@@ -255,7 +261,6 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     z_hi = H + reach[1]
     ngx = round((x_hi - x_lo) / dx) + 7
     ngz = round(z_hi / dx) + 7
-    threads = _threads()
     kappa = vals.get("kappa")
     if kappa is None:
         raise NatmetricInputError(f"scene {scene.name}: a 2-D scene declares the bulk modulus "
@@ -269,7 +274,7 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     zeta_b = 0.25 * math.sqrt(kappa + 1.0) * dx  # damps the pressure waves at the grid scale
     geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi])
     conf = np.array([int(periodic), nxper, kinds[0], kinds[1], int(bool(kernel.SYMMETRY)),
-                     threads], dtype=np.int64)  # fmt: skip
+                     P2G_CHUNKS], dtype=np.int64)  # fmt: skip
     q = np.zeros((n, 3))
     q[:, 0] = q[:, 1] = 1.0
     F = np.zeros((n, 4))
@@ -277,18 +282,20 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     V = np.full(n, sx * sz)
     parts = PlaneParticles(x=np.stack([X.ravel(), Z.ravel()], axis=1), v=np.zeros((n, 2)),
                            C=np.zeros((n, 4)), q=q, J=np.ones(n), F=F, m=V.copy(), V=V)
-    grid = PlaneGrid(nodes=np.zeros((threads, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
+    grid = PlaneGrid(nodes=np.zeros((P2G_CHUNKS, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
                      cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls)
     return parts, grid, xi, zeta, dx, (sx, sz), (x_lo, x_hi)
 
 
-def _threads() -> int:
-    try:
-        import numba
+def _threads(points: int, asked: int | None) -> int:
+    """The threads of a run: ``asked``, else numba's for PARALLEL_MIN_POINTS material
+    points or more and 1 below (the parallel regions would cost more than they share)."""
+    import numba
 
-        return int(numba.get_num_threads())
-    except ImportError:  # pragma: no cover - numba is a core dependency
-        return 1
+    most = int(numba.get_num_threads())
+    if asked is not None:
+        return int(check_number("threads", asked, f"[1, {most}]", "", integer=True))
+    return most if points >= PARALLEL_MIN_POINTS else 1
 
 
 def _stretch(F: np.ndarray) -> float:
@@ -302,7 +309,8 @@ def _stretch(F: np.ndarray) -> float:
 
 def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int | None = None,
               reach: tuple[float, float] | None = None, samples: int = DEFAULT_SAMPLES,
-              spec_text: str = "", committed: bool = False) -> PlaneRun:  # fmt: skip
+              spec_text: str = "", committed: bool = False,
+              threads: int | None = None) -> PlaneRun:  # fmt: skip
     """Integrate a 2-D label scene from rest to ``t_end`` (see the module docstring).
 
     Parameters
@@ -318,6 +326,9 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         side) and above it (l0); default (2 L, H / 2).
     samples : int
         Output times, evenly spaced over [0, t_end].
+    threads : int, optional
+        Threads of the parallel loops (default: numba's from PARALLEL_MIN_POINTS
+        material points on, else 1).
     """
     from natmetric.declaration.registry import committed_kernel
     from natmetric.studies.driver import PlaneSetup, integrate_plane
@@ -338,8 +349,9 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
             from natmetric.codegen.build import build
 
             kernel = build(scene, spec_text)
-    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells,
-                                                                   reach)  # fmt: skip
+    points = max(1, round(PPC * L / (H / cells))) * PPC * cells
+    use = _threads(points, threads)
+    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach)
     p_scene = np.array([vals[n] for n in scene.params], dtype=float)
     forcing = _forcing(scene, vals)
     times = np.linspace(0.0, t_end, samples + 1)
@@ -369,7 +381,14 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
 
     setup = PlaneSetup(kernel=kernel, particles=parts, grid=grid, p=p_scene, times=times,
                        forcing=forcing)
-    traj = integrate_plane(setup, look)
+    import numba
+
+    most = numba.get_num_threads()
+    numba.set_num_threads(use)
+    try:
+        traj = integrate_plane(setup, look)
+    finally:
+        numba.set_num_threads(most)
     unresolved = ""
     if traj.status == UNRESOLVED:
         p, why = traj.report

@@ -164,3 +164,21 @@ def test_a_block_in_metres_of_a_fitted_material_runs_converted_at_the_edge(capsy
     with xr.open_dataset(out) as ds:
         assert "x_m" in ds and ds["x_m"].attrs["units"] == "m"
     assert main(["slump", "--height-m", "0.02"]) == 2  # metres need the material
+
+
+def test_a_runs_numbers_do_not_depend_on_its_threads():
+    """The particles are scattered into P2G_CHUNKS grids whatever the thread count, so one
+    and two threads give the same numbers, bit for bit."""
+    import numba
+
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane
+
+    sc = declared("slump")
+    runs = [run_plane(sc, sc.values({"t_end": 3.0}), 3.0, cells=4, samples=3, committed=True,
+                      threads=t) for t in sorted({1, min(2, numba.get_num_threads())})]  # fmt: skip
+    assert all(np.array_equal(r.x, runs[0].x) and np.array_equal(r.fields["bxz"],
+                                                                  runs[0].fields["bxz"])
+               for r in runs)  # fmt: skip
+    with pytest.raises(NatmetricInputError, match="threads"):
+        run_plane(sc, sc.values({}), 1.0, cells=4, committed=True, threads=0)

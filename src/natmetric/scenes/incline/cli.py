@@ -30,9 +30,9 @@ def cmd_incline(args: argparse.Namespace) -> int:
 
 def add_commands(sub) -> None:
     """Add ``incline`` to the command line's subparsers."""
+    from natmetric.numerics.problem import DEFAULT_SAMPLES, MAX_CELLS_2D, MIN_CELLS_2D
     from natmetric.scenes.incline.params import PARAMS
     from natmetric.studies.flags import param_arguments
-    from natmetric.studies.plane import DEFAULT_SAMPLES, MAX_CELLS_2D, MIN_CELLS_2D
 
     ic = sub.add_parser("incline", help="a finite layer on an incline thins until it stops at "
                                         "its yield thickness")  # fmt: skip
@@ -41,7 +41,7 @@ def add_commands(sub) -> None:
                     help=f"grid cells across the thickness, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
                          "(default 8)")  # fmt: skip
     ic.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
-                    help=f"output times (default {DEFAULT_SAMPLES})")
-    ic.add_argument("--out", help="write the run as a netCDF file")
+                    help=f"output times, in [2, 100000] (default {DEFAULT_SAMPLES})")
+    ic.add_argument("--out", help="write the run as a netCDF file (default: none)")
     ic.add_argument("--json", action="store_true", help="print one JSON object")
     ic.set_defaults(func=cmd_incline, flag_aliases={"yield": "yield_"})

@@ -22,9 +22,9 @@ def cmd_layer2d(args: argparse.Namespace) -> int:
 
 def add_commands(sub) -> None:
     """Add ``layer2d`` to the command line's subparsers."""
+    from natmetric.numerics.problem import MAX_CELLS_2D, MIN_CELLS_2D
     from natmetric.scenes.layer2d.params import PARAMS
     from natmetric.studies.flags import param_arguments
-    from natmetric.studies.plane import MAX_CELLS_2D, MIN_CELLS_2D
 
     ly = sub.add_parser("layer2d", help="the slope's layer on the 2-D solver against the 1-D "
                                         "column (Fig. E's observables)")  # fmt: skip
@@ -32,7 +32,7 @@ def add_commands(sub) -> None:
     ly.add_argument("--cells", type=int, default=45,
                     help=f"cells across the layer, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
                          "(default 45)")  # fmt: skip
-    ly.add_argument("--columns", type=int, default=8, help="label columns along the period "
-                                                            "(default 8)")  # fmt: skip
+    ly.add_argument("--columns", type=int, default=8,
+                    help="label columns along the period, in [1, 1000] (default 8)")
     ly.add_argument("--json", action="store_true", help="print one JSON object")
     ly.set_defaults(func=cmd_layer2d, flag_aliases={"yield": "yield_"})

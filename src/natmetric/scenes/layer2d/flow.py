@@ -76,9 +76,11 @@ def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
                 committed: bool = True) -> LayerComparison:  # fmt: skip
     """The layer on ``columns`` label columns of ``cells`` cells across H, and the column."""
     from natmetric.declaration.registry import declared
+    from natmetric.params import check_number
     from natmetric.studies.plane import run_plane
     from natmetric.studies.run import run
 
+    columns = int(check_number("columns", columns, "[1, 1000]", "", integer=True))
     sc = declared("layer2d")
     vals = sc.values({"h": h, "width": h / cells * columns, "forcing": forcing, "yield": yield_,
                       "t_star": t_star, "kappa": kappa, "t_end": t_end})  # fmt: skip

@@ -244,12 +244,8 @@ def plane_speed(cells: int = 45, t_end: float = 20.0, columns: int = 8) -> dict:
     most = numba.get_num_threads()
     walls, updates = {}, {}
     for threads in sorted({1, min(2, most)}):
-        numba.set_num_threads(threads)
-        try:
-            run_plane(sc, vals, 0.05, cells=cells, samples=2, committed=True)  # warm
-            r = run_plane(sc, vals, t_end, cells=cells, samples=2, committed=True)
-        finally:
-            numba.set_num_threads(most)
+        run_plane(sc, vals, 0.05, cells=cells, samples=2, committed=True, threads=threads)
+        r = run_plane(sc, vals, t_end, cells=cells, samples=2, committed=True, threads=threads)
         walls[threads] = r.wall_seconds
         updates[threads] = r.steps * r.x[0].size / r.wall_seconds
     col_args = ({"h": 5.0, "forcing": 0.6, "yield": 0.3, "t_star": 100.0}, t_end, cells)

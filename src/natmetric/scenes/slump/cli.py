@@ -43,10 +43,7 @@ def _material(args: argparse.Namespace):
     from natmetric.studies.units import read_material
 
     metres = (args.height_m, args.half_width_m)
-    if args.fit is None:
-        if args.density is not None or any(m is not None for m in metres):
-            raise NatmetricInputError("--density, --height-m and --half-width-m convert with a "
-                                      "fit's material: give --fit too", ("fit",))  # fmt: skip
+    if args.fit is None:  # (metres without a fit are refused as idle flags)
         return None, None
     if args.density is None or any(m is None for m in metres):
         raise NatmetricInputError("a block in metres needs --density, --height-m and "
@@ -61,14 +58,14 @@ def _material(args: argparse.Namespace):
 
 def add_commands(sub) -> None:
     """Add ``slump`` to the command line's subparsers."""
-    from natmetric.scenes.slump.params import PARAMS
-    from natmetric.studies.flags import param_arguments
-    from natmetric.studies.plane import (
+    from natmetric.numerics.problem import (
         DEFAULT_CELLS_2D,
         DEFAULT_SAMPLES,
         MAX_CELLS_2D,
         MIN_CELLS_2D,
     )
+    from natmetric.scenes.slump.params import PARAMS
+    from natmetric.studies.flags import Idle, declare, param_arguments
 
     sl = sub.add_parser("slump", help="a block of paste slumps on a wall: its arrested deposit "
                                       "against lubrication theory")  # fmt: skip
@@ -77,18 +74,24 @@ def add_commands(sub) -> None:
                     help=f"grid cells across the height, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
                          f"(default {DEFAULT_CELLS_2D})")  # fmt: skip
     sl.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
-                    help=f"output times (default {DEFAULT_SAMPLES})")
+                    help=f"output times, in [2, 100000] (default {DEFAULT_SAMPLES})")
     sl.add_argument("--fit", metavar="FIT.json", default=None,
                     help="a fit's material (natmetric fit --json): the block is then given "
                          "in metres (--height-m, --half-width-m) with --density, and the "
-                         "results are in SI units too")  # fmt: skip
-    sl.add_argument("--density", type=float, default=None, help="the paste's density, "
-                                                                "kg/m^3, > 0 (with --fit)")
+                         "results are in SI units too (default: model units)")  # fmt: skip
+    sl.add_argument("--density", type=float, default=None,
+                    help="the paste's density, kg/m^3, > 0 (with --fit; default: none)")
     sl.add_argument("--height-m", type=float, default=None,
-                    help="the block's height H0 in metres, > 0 (with --fit)")
+                    help="the block's height H0 in metres, > 0 (with --fit; default: none)")
     sl.add_argument("--half-width-m", type=float, default=None,
-                    help="the block's half-width L0 in metres, > 0 (with --fit)")
-    sl.add_argument("--out", help="write the run as a netCDF file")
-    sl.add_argument("--figure", help="draw the deposit and its history to this file")
+                    help="the block's half-width L0 in metres, > 0 (with --fit; default: none)")
+    sl.add_argument("--out", help="write the run as a netCDF file (default: none)")
+    sl.add_argument("--figure",
+                    help="draw the deposit and its history to this file (default: none)")
     sl.add_argument("--json", action="store_true", help="print one JSON object")
     sl.set_defaults(func=cmd_slump, flag_aliases={"yield": "yield_"})
+    declare(sl, Idle(("--h", "--width", "--gravity", "--yield"), lambda a: a.fit is not None,
+                     "with --fit: the block is given in metres (--height-m, --half-width-m) "
+                     "and the material is the fit's"),
+            Idle(("--density", "--height-m", "--half-width-m"), lambda a: a.fit is None,
+                 "without --fit: metres convert with a fit's material"))  # fmt: skip
