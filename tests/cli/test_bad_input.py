@@ -238,6 +238,10 @@ def test_ctrl_c_stops_a_run_within_a_second_with_exit_130(tmp_path):
     argv = [sys.executable, "-m", "natmetric", "slope", "--h", "8", "--forcing", "0.6",
             "--yield", "0.3", "--t-star", "20000", "--t-end", "40000",
             "--cells", "400"]  # fmt: skip
+    # the kernel compiled into numba's cache first (a fresh checkout compiles it on first
+    # use, and Ctrl-C is about a run that integrates, not one that compiles)
+    subprocess.run([*argv[:-6], "--t-star", "1", "--t-end", "2", "--cells", "400"],
+                   capture_output=True, check=True, cwd=tmp_path)  # fmt: skip
     proc = subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
     time.sleep(4.0)  # imports and the kernel load; then it integrates for minutes
     assert proc.poll() is None

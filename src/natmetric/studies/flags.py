@@ -102,3 +102,18 @@ def param_arguments(parser: argparse.ArgumentParser, params, names: Iterable[str
         parser.add_argument(f"--{name.replace('_', '-')}",
                             dest="yield_" if name == "yield" else name, type=float,
                             default=p.default, help=p.describe())  # fmt: skip
+
+
+def print_summary(summary: dict, as_json: bool) -> int:
+    """Print a run's summary, one JSON object (``as_json``) or one ``key: value`` line each;
+    the exit code: 0 for a run that ended ``ok``, 3 for one that did not (its summary
+    says why)."""
+    import json
+
+    if as_json:
+        print(json.dumps(summary))
+    else:
+        width = max(map(len, summary), default=0)
+        for key, value in summary.items():
+            print(f"{key:>{width}}: {value}")
+    return 0 if summary.get("status") == "ok" else 3

@@ -425,16 +425,33 @@ def _forcing(scene: Scene, vals: dict):
     return Forcing(kind, (off, omega, *(vals[n] for n in scene.params)))
 
 
-def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
-    """h on the bins (their left edges, ``width`` wide: one grid cell) from the label
-    rectangle's top row zeta = H, the free surface: each top material point's edge, its
-    centre plus half its distance to the point below it (so the layer's own vertical
-    spacing, however it has thinned), the highest in each bin; 0 where there is none.
-    ``x``, ``z`` [xi, zeta] are the material points by label."""
-    top_x = x[:, -1]
+def top_edge(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The free surface as material points: the label rectangle's top row zeta = H, each
+    point's x and its edge (its z plus half its distance to the point below it, so the
+    layer's own vertical spacing, however it has thinned); ``x``, ``z`` [xi, zeta]."""
     top = z[:, -1] + 0.5 * (z[:, -1] - z[:, -2]) if z.shape[1] > 1 else z[:, -1]
-    idx = np.floor((top_x - bins[0]) / width).astype(int)
-    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(top)
-    h = np.zeros(len(bins))
-    np.maximum.at(h, idx[ok], top[ok])
-    return h
+    return x[:, -1], top
+
+
+def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
+    """h at the centres of the bins (their left edges, ``width`` wide: one grid cell): the
+    highest of the free-surface points in each bin, the top row's edges (:func:`top_edge`)
+    and the right side's (xi = L, each point plus half its distance to its neighbour
+    inside), a bin without one interpolated between its neighbours; 0 beyond the ends."""
+    tx, tz = top_edge(x, z)
+    if x.shape[0] > 1:  # the right side: a free surface too (the front of a slump)
+        rx = x[-1, :] + 0.5 * (x[-1, :] - x[-2, :])
+        tx, tz = np.concatenate([tx, rx]), np.concatenate([tz, z[-1, :]])
+    idx = np.floor((tx - bins[0]) / width).astype(int)
+    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(tz)
+    h = np.full(len(bins), -np.inf)
+    np.maximum.at(h, idx[ok], tz[ok])
+    filled = np.isfinite(h)
+    if not filled.any():
+        return np.zeros(len(bins))
+    centres = bins + 0.5 * width
+    out = np.interp(centres, centres[filled], h[filled])
+    first, last = np.flatnonzero(filled)[[0, -1]]
+    out[:first] = 0.0
+    out[last + 1:] = 0.0
+    return out

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 
 def cmd_incline(args: argparse.Namespace) -> int:
@@ -19,13 +18,9 @@ def cmd_incline(args: argparse.Namespace) -> int:
         from natmetric.studies.dataset import to_netcdf
 
         to_netcdf(result.to_dataset(), args.out)
-    summary = result.summary()
-    if args.json:
-        print(json.dumps(summary))
-    else:
-        for key, value in summary.items():
-            print(f"{key:>26}: {value}")
-    return 0 if summary["status"] == "ok" else 3
+    from natmetric.studies.flags import print_summary
+
+    return print_summary(result.summary(), args.json)
 
 
 def add_commands(sub) -> None:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
-from natmetric.studies.plane import shear_yield_stress
+from natmetric.studies.plane import shear_yield_stress, top_edge
 
 #: the part of the deposit where it is uniform: its middle third
 MIDDLE = (1 / 3, 2 / 3)
@@ -59,8 +59,8 @@ def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]
     top point plus half its distance to the point below it)."""
     lo, hi = float(x.min()), float(x.max())
     a, b = lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
-    top = z[:, -1] + 0.5 * (z[:, -1] - z[:, -2])
-    mid = (x[:, -1] >= a) & (x[:, -1] <= b)
+    tx, top = top_edge(x, z)
+    mid = (tx >= a) & (tx <= b)
     return float(np.mean(top[mid])), lo, hi
 
 

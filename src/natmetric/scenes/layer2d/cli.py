@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 
 def cmd_layer2d(args: argparse.Namespace) -> int:
@@ -11,13 +10,9 @@ def cmd_layer2d(args: argparse.Namespace) -> int:
 
     result = run_layer2d(args.h, args.forcing, args.yield_, args.t_star, columns=args.columns,
                          cells=args.cells, kappa=args.kappa, t_end=args.t_end)  # fmt: skip
-    summary = result.summary()
-    if args.json:
-        print(json.dumps(summary))
-    else:
-        for key, value in summary.items():
-            print(f"{key:>26}: {value}")
-    return 0 if summary["status"] == "ok" else 3
+    from natmetric.studies.flags import print_summary
+
+    return print_summary(result.summary(), args.json)
 
 
 def add_commands(sub) -> None:

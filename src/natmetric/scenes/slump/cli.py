@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 
 def cmd_slump(args: argparse.Namespace) -> int:
@@ -26,13 +25,9 @@ def cmd_slump(args: argparse.Namespace) -> int:
         from natmetric.scenes.slump.figures import slump_figure
 
         slump_figure(result, args.figure)
-    summary = result.summary(material, density)
-    if args.json:
-        print(json.dumps(summary))
-    else:
-        for key, value in summary.items():
-            print(f"{key:>26}: {value}")
-    return 0 if summary["status"] == "ok" else 3
+    from natmetric.studies.flags import print_summary
+
+    return print_summary(result.summary(material, density), args.json)
 
 
 def _material(args: argparse.Namespace):

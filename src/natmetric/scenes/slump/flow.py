@@ -34,7 +34,7 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.slump.params import PARAMS
-from natmetric.studies.plane import shear_yield_stress
+from natmetric.studies.plane import shear_yield_stress, top_edge
 
 #: the fit of the approach to arrest uses the samples after this fraction of the run
 FIT_FROM = 0.25
@@ -205,7 +205,8 @@ def run_slump(h: float = 0.7, width: float = 0.7, gravity: float = 0.5714, yield
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
                     samples=samples, committed=committed)  # fmt: skip
     runout = front(run.x)
-    height = np.nanmax(run.surface, axis=1)
+    height = np.array([np.max(top_edge(run.x[k], run.z[k])[1]) if k < run.reached
+                       else np.nan for k in range(len(run.times))])  # fmt: skip
     k = run.reached
     late = run.times[:k] >= FIT_FROM * run.times[k - 1]
     fit = fit_approach(run.times[:k][late], runout[:k][late]) if run.status == "ok" else None
