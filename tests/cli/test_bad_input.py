@@ -243,7 +243,7 @@ def test_ctrl_c_stops_a_run_within_a_second_with_exit_130(tmp_path):
     subprocess.run([*argv[:-6], "--t-star", "1", "--t-end", "2", "--cells", "400"],
                    capture_output=True, check=True, cwd=tmp_path)  # fmt: skip
     proc = subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
-    time.sleep(4.0)  # imports and the kernel load; then it integrates for minutes
+    time.sleep(8.0)  # imports and the kernel load (from the cache); then it integrates for minutes
     assert proc.poll() is None
     t0 = time.monotonic()
     os.kill(proc.pid, signal.SIGINT)
