@@ -242,7 +242,10 @@ def test_ctrl_c_stops_a_run_within_a_second_with_exit_130(tmp_path):
     # use, and Ctrl-C is about a run that integrates, not one that compiles)
     subprocess.run([*argv[:-6], "--t-star", "1", "--t-end", "2", "--cells", "400"],
                    capture_output=True, check=True, cwd=tmp_path)  # fmt: skip
-    proc = subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
+    # as from a terminal: Ctrl-C's default disposition, whatever this process inherited
+    # (a shell that starts jobs in the background has them ignore it)
+    proc = subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(8.0)  # imports and the kernel load (from the cache); then it integrates for minutes
     assert proc.poll() is None
     t0 = time.monotonic()
