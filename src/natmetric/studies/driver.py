@@ -64,6 +64,19 @@ class Forcing:
     params: tuple[float, ...] = (math.inf, 0.0)
 
 
+def forcing_of(scene, vals: dict, dt: float | None = None) -> tuple[Forcing, float]:
+    """A declared scene's schedule with its parameter values ``vals``, and its switch-off as
+    declared: the switch-off put on the time grid of step ``dt`` (None: exact, for an
+    integrator whose steps end on it); a formula reads the parameters from s[2] on, in
+    the declaration's order."""
+    sch = scene.schedule
+    kind = {"always": "step", "step": "step", "sine": "sine", "formula": "formula"}[sch.kind]
+    off = vals[sch.off] if sch.off and sch.kind != "always" else math.inf
+    t_off = round(off / dt) * dt if dt is not None and math.isfinite(off) else off
+    omega = vals[sch.omega] if sch.omega else 0.0
+    return Forcing(kind, (t_off, omega, *(vals[n] for n in scene.params))), off
+
+
 #: the schedules whose s[1] is an angular frequency the step must resolve
 SCHEDULED = ("sine", "formula")
 

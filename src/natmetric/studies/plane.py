@@ -331,7 +331,7 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         material points on, else 1).
     """
     from natmetric.declaration.registry import committed_kernel
-    from natmetric.studies.driver import PlaneSetup, integrate_plane
+    from natmetric.studies.driver import PlaneSetup, forcing_of, integrate_plane
 
     cells = DEFAULT_CELLS_2D if cells is None else cells
     if not isinstance(cells, int) or not MIN_CELLS_2D <= cells <= MAX_CELLS_2D:
@@ -353,7 +353,7 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     use = _threads(points, threads)
     parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach)
     p_scene = np.array([vals[n] for n in scene.params], dtype=float)
-    forcing = _forcing(scene, vals)
+    forcing, _ = forcing_of(scene, vals)
     times = np.linspace(0.0, t_end, samples + 1)
     nx, nz = len(xi), len(zeta)
     bins = np.arange(x_lo, x_hi + dx, dx)
@@ -412,17 +412,6 @@ def labels_of(xi: np.ndarray, zeta: np.ndarray, p: int) -> str:
     """The labels of particle ``p`` (particles are numbered with zeta fastest)."""
     i, j = divmod(p, len(zeta))
     return f"{xi[i]:.4g}, {zeta[j]:.4g}"
-
-
-def _forcing(scene: Scene, vals: dict):
-    """The schedule of the body force (its switch-off time exact: the steps end on it)."""
-    from natmetric.studies.driver import Forcing
-
-    sch = scene.schedule
-    kind = {"always": "step", "step": "step", "sine": "sine", "formula": "formula"}[sch.kind]
-    off = vals[sch.off] if sch.off and sch.kind != "always" else math.inf
-    omega = vals[sch.omega] if sch.omega else 0.0
-    return Forcing(kind, (off, omega, *(vals[n] for n in scene.params)))
 
 
 def top_edge(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -62,9 +62,9 @@ from natmetric.numerics.problem import (
 from natmetric.numerics.windows import finite_or_none
 from natmetric.params import check_number
 from natmetric.studies.driver import (
-    Forcing,
     Setup,
     check_resolved,
+    forcing_of,
     integrate,
     resolving_step,
     warm,
@@ -365,19 +365,6 @@ def _kernel(scene: Scene, vals: dict, spec_text: str, committed: bool) -> Kernel
     return Kernel(module=k, p_on=np.array([1.0, *p_vals]), p_off=np.array([0.0, *p_vals]))
 
 
-def _forcing(scene: Scene, vals: dict, dt: float) -> tuple[Forcing, float]:
-    """The run's schedule (its switch-off on the time grid) and the switch-off as declared."""
-    sch = scene.schedule
-    kind = {"always": "step", "step": "step", "sine": "sine", "formula": "formula"}[sch.kind]
-    off = vals[sch.off] if sch.off else math.inf
-    if sch.kind == "always":
-        off = math.inf
-    t_off = round(off / dt) * dt if math.isfinite(off) else math.inf  # on the time grid
-    omega = vals[sch.omega] if sch.omega else 0.0
-    # a formula reads the parameters from s[2] on, in the declaration's order
-    return Forcing(kind, (t_off, omega, *(vals[n] for n in scene.params))), off
-
-
 def _omega(scene: Scene, vals: dict) -> float:
     """The angular frequency of the scene's scheduled forcing (0: none declared)."""
     return vals[scene.schedule.omega] if scene.schedule.omega else 0.0
@@ -389,7 +376,7 @@ def _run_ode(scene: Scene, kernel: Kernel, vals: dict, t_end: float) -> SceneRun
     dt, n_steps = time_grid(t_end, resolving_step(_omega(scene, vals), ODE_DT))
     check_steps(t_end, dt, f"scene {scene.name}: t_end = {t_end:g} tau0")
     every = max(1, round(SAMPLE_INTERVAL / dt))
-    forcing, _ = _forcing(scene, vals, dt)
+    forcing, _ = forcing_of(scene, vals, dt)
     setup = Setup(kernel=k, q0=np.array(k.INITIAL, dtype=float), p_on=p[0], p_off=p[1], dt=dt,
                   steps=n_steps, forcing=forcing, sample_every=every)  # fmt: skip
     warm(setup)
@@ -456,7 +443,7 @@ def _run_column(scene: Scene, kernel: Kernel, vals: dict, t_end: float, grid: Gr
             f"{n_steps} steps of {cells + 1} nodes is beyond what natmetric runs; "
             "lower t_end or cells"
         )
-    forcing, t_off = _forcing(scene, vals, dt)
+    forcing, t_off = forcing_of(scene, vals, dt)
     every = max(1, round(SAMPLE_INTERVAL / dt))
     if (n_steps // every + 1) * nf * (cells + 1) > MAX_SAMPLE_VALUES:
         raise NatmetricInputError(
