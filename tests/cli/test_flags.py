@@ -49,8 +49,8 @@ ALWAYS = {
     "couette": {"--h", "--speed", "--yield", "--t-end", "--cells", "--json"},
     "slump": {"--kappa", "--slip", "--t-end", "--cells", "--samples", "--fit", "--out",
               "--figure", "--json"},
-    "incline": {"--h", "--length", "--gravity", "--angle", "--yield", "--kappa", "--slip",
-                "--t-end", "--cells", "--samples", "--out", "--json"},
+    "incline": {"--angle", "--kappa", "--slip", "--t-end", "--cells", "--samples", "--fit",
+                "--out", "--json"},
     "layer2d": {"--h", "--forcing", "--yield", "--t-star", "--kappa", "--t-end", "--cells",
                 "--columns", "--json"},
 }  # fmt: skip
@@ -73,6 +73,10 @@ IDLE = [
       for flag in ("--h", "--width", "--gravity", "--yield")],
     *[("slump", flag, ["slump", flag, "1"], f"{flag} does nothing without --fit")
       for flag in ("--density", "--height-m", "--half-width-m")],
+    *[("incline", flag, ["incline", "--fit", FIT, flag, "1"], f"{flag} does nothing with --fit")
+      for flag in ("--h", "--length", "--gravity", "--yield")],
+    *[("incline", flag, ["incline", flag, "1"], f"{flag} does nothing without --fit")
+      for flag in ("--density", "--thickness-m", "--length-m")],
     ("verify", "--topic", ["verify", "--list", "--topic", "slope"],
      "--topic does nothing with --list"),
     ("verify", "--latex", ["verify", "--brief", "--latex"], "--latex does nothing with --brief"),

@@ -204,6 +204,13 @@ def _weights(f):
     return 0.5 * (1.5 - f) ** 2, 0.75 - (f - 1.0) ** 2, 0.5 * (f - 0.5) ** 2
 
 
+@njit(cache=True, inline="always")
+def _slopes(f):
+    """The derivatives of :func:`_weights` with respect to the particle's position, in
+    cells: the B-spline gradient, exact for a quadratic field of the nodes."""
+    return f - 1.5, 2.0 * (1.0 - f), f - 0.5
+
+
 @njit(cache=True)
 def _stencil(x, z, x_lo, inv):
     """The grid nodes around a particle at (x, z): the lower-left node's indices, the
@@ -259,11 +266,14 @@ def p2g(P, G, dt):
 
 
 @njit(cache=True)
-def _wall_value(kind, a, c, e, inner, dx):
-    """The wall node's value under a f + c f' + e = 0 (f' the inward derivative, one-sided)."""
+def _wall_value(kind, cond, v1, v2, dx):
+    """The wall node's value under a f + c f' + e = 0 (``cond`` = a, c, e), f' the inward
+    derivative of the parabola through the wall and the two rows above it (v1, v2), as
+    the ghost rows are."""
+    a, c, e = cond[0], cond[1], cond[2]
     if kind == 1:
-        return -(c * inner / dx + e) / (a - c / dx)
-    return inner
+        return -(0.5 * c * (4.0 * v1 - v2) / dx + e) / (a - 1.5 * c / dx)
+    return v1
 
 
 @njit(cache=True)
@@ -318,14 +328,15 @@ def grid_update(G, dt, gx, gz):
             if kind == 0:
                 continue
             free = gv[i, GHOST, comp]
-            wall = _wall_value(kind, walls[comp, 0], walls[comp, 1], walls[comp, 2],
-                               gv[i, GHOST + 1, comp], dx)  # fmt: skip
+            v1, v2 = gv[i, GHOST + 1, comp], gv[i, GHOST + 2, comp]
+            wall = _wall_value(kind, walls[comp], v1, v2, dx)
             gv[i, GHOST, comp] = wall
-            for k in range(1, GHOST + 1):
-                if kind == 1:  # odd about the wall value: the wall sits at z = 0
-                    gv[i, GHOST - k, comp] = 2.0 * wall - gv[i, GHOST + k, comp]
-                else:  # even: no normal gradient
-                    gv[i, GHOST - k, comp] = gv[i, GHOST + k, comp]
+            if kind == 1:  # the parabola through the wall value and the two rows above
+                gv[i, GHOST - 1, comp] = 3.0 * wall - 3.0 * v1 + v2
+                gv[i, GHOST - 2, comp] = 6.0 * wall - 8.0 * v1 + 3.0 * v2
+            else:  # even: no normal gradient
+                gv[i, GHOST - 1, comp] = v1
+                gv[i, GHOST - 2, comp] = v2
             lost += g[i, GHOST, 2] * (free - wall) * wall
     return lost
 
@@ -362,8 +373,10 @@ def g2p(P, G, dt, pars, released, report):
     span = nxper * dx
     for p in prange(n):
         bx, bz, fx, fz, wx, wz = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
+        sx, sz = _slopes(fx), _slopes(fz)
         ux = uz = 0.0
         c11 = c12 = c21 = c22 = 0.0
+        l11 = l12 = l21 = l22 = 0.0
         for di in range(3):
             ii = bx + di
             if periodic:
@@ -381,6 +394,13 @@ def g2p(P, G, dt, pars, released, report):
                 c12 += w * vx * oz
                 c21 += w * vz * ox
                 c22 += w * vz * oz
+                gx = sx[di] * wz[dj]
+                gz = wx[di] * sz[dj]
+                l11 += vx * gx
+                l12 += vx * gz
+                l21 += vz * gx
+                l22 += vz * gz
+        l11, l12, l21, l22 = l11 * inv, l12 * inv, l21 * inv, l22 * inv
         k = 4.0 * inv * inv
         c11, c12, c21, c22 = k * c11, k * c12, k * c21, k * c22
         vp[p, 0], vp[p, 1] = ux, uz
@@ -392,10 +412,10 @@ def g2p(P, G, dt, pars, released, report):
                 xp[p, 0] += span
             elif xp[p, 0] >= x_lo + span:
                 xp[p, 0] -= span
-        q[p, 0], q[p, 1], q[p, 2], de = _law(q[p, 0], q[p, 1], q[p, 2], c11, c12, c21, c22,
+        q[p, 0], q[p, 1], q[p, 2], de = _law(q[p, 0], q[p, 1], q[p, 2], l11, l12, l21, l22,
                                              dt, pars)  # fmt: skip
         released[p] = Vp[p] * de
-        f11, f12, f21, f22 = 1.0 + dt * c11, dt * c12, dt * c21, 1.0 + dt * c22
+        f11, f12, f21, f22 = 1.0 + dt * l11, dt * l12, dt * l21, 1.0 + dt * l22
         Jp[p] *= f11 * f22 - f12 * f21
         a, b, c, d = Fp[p, 0], Fp[p, 1], Fp[p, 2], Fp[p, 3]
         Fp[p, 0], Fp[p, 1] = f11 * a + f12 * c, f11 * b + f12 * d

@@ -117,3 +117,52 @@ def print_summary(summary: dict, as_json: bool) -> int:
         for key, value in summary.items():
             print(f"{key:>{width}}: {value}")
     return 0 if summary.get("status") == "ok" else 3
+
+
+def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[str, str]],
+                     body: str) -> None:  # fmt: skip
+    """``--fit``, ``--density`` and one ``--STEM-m`` per length of a body given in metres.
+
+    ``lengths`` maps each model length parameter to (its flag's stem, what it is): for the
+    slump {"h": ("height", "the block's height H0"), ...}.  With ``--fit`` the model's
+    lengths, ``--gravity`` and ``--yield`` come from the metres and the fit's material, so
+    typing them is refused, and so are the metres without a fit (:func:`metres_inputs`
+    converts)."""
+    flags = [f"--{stem}-m" for stem, _ in lengths.values()]
+    parser.add_argument("--fit", metavar="FIT.json", default=None,
+                        help=f"a fit's material (natmetric fit --json): the {body} is then "
+                             f"given in metres ({', '.join(flags)}) with --density, and the "
+                             "results are in SI units too (default: model units)")  # fmt: skip
+    parser.add_argument("--density", type=float, default=None,
+                        help="the paste's density, kg/m^3, > 0 (with --fit; default: none)")
+    for stem, what in lengths.values():
+        parser.add_argument(f"--{stem}-m", type=float, default=None,
+                            help=f"{what} in metres, > 0 (with --fit; default: none)")
+    model = [f"--{p.replace('_', '-')}" for p in lengths]
+    declare(parser, Idle((*model, "--gravity", "--yield"), lambda a: a.fit is not None,
+                         f"with --fit: the {body} is given in metres ({', '.join(flags)}) "
+                         "and the material is the fit's"),
+            Idle(("--density", *flags), lambda a: a.fit is None,
+                 "without --fit: metres convert with a fit's material"))  # fmt: skip
+    parser.set_defaults(metres=(lengths, body))
+
+
+def metres_inputs(args: argparse.Namespace):
+    """The body in metres of a fit's material (the flags of :func:`metres_arguments`),
+    converted into the model's lengths, ``gravity`` and ``yield_`` on ``args``:
+    (material, density), or (None, None) in model units."""
+    if args.fit is None:  # (metres without a fit are refused as idle flags)
+        return None, None
+    from natmetric.studies.units import body_in_model_units, read_material
+
+    lengths, body = args.metres
+    metres = {f"{stem.replace('-', '_')}_m": param for param, (stem, _) in lengths.items()}
+    if args.density is None or any(getattr(args, d) is None for d in metres):
+        flags = ", ".join(f"--{d[:-2].replace('_', '-')}-m" for d in metres)
+        raise NatmetricInputError(f"a {body} in metres needs --density and {flags} with --fit",
+                                  ("density", *metres))  # fmt: skip
+    material = read_material(args.fit).material
+    given = {d: (param, getattr(args, d)) for d, param in metres.items()}
+    for k, v in body_in_model_units(material, args.density, given).items():
+        setattr(args, k, v)
+    return material, args.density

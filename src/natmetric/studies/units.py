@@ -26,6 +26,10 @@ UNITS_OF = {"S": "Pa", "sigma_Y": "Pa", "eta_p": "Pa s"}
 CEILING = 0.999
 
 
+#: standard gravity (m/s^2), for a body given in metres
+STANDARD_GRAVITY = 9.80665
+
+
 @dataclass(frozen=True)
 class Material:
     """A paste's parameters in SI units: S (Pa), sigma_Y (Pa), eta_p (Pa s)."""
@@ -65,6 +69,18 @@ HELD = {"lower-bound": "held at its lower bound", "upper-bound": "held at its up
         "unidentified": "unidentified by the data"}  # fmt: skip
 #: the bounds of every parameter unless given, SI units
 DEFAULT_BOUNDS = (1e-3, 1e12)
+
+
+def body_in_model_units(material: Material, density: float, metres: dict[str, tuple[str, float]],
+                        g: float = STANDARD_GRAVITY) -> dict[str, float]:  # fmt: skip
+    """A body of ``material`` and ``density`` (kg/m^3) under gravity ``g`` (m/s^2) in the
+    model's units: each length of ``metres`` (its name -> (the model's parameter, metres))
+    in l0, ``gravity`` = rho g in S/l0 and ``yield_`` = sigma_Y/S.  Converted here, at the
+    edge: the model runs nondimensional."""
+    l0 = material.l0(density)
+    out = {param: check_number(name, value, "> 0", "m") / l0
+           for name, (param, value) in metres.items()}  # fmt: skip
+    return {**out, "gravity": density * g * l0 / material.S, "yield_": material.yield_}
 
 
 @dataclass(frozen=True)

@@ -40,3 +40,30 @@ def test_a_layer_that_cannot_flow_or_would_run_away_is_refused(capsys):
     assert "--angle" in capsys.readouterr().err
     assert main(["incline", "--t-end", "2", "--cells", "4", "--samples", "2", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["status"] == "ok"
+
+
+def test_a_layer_in_metres_of_a_fitted_material_runs_converted_at_the_edge(capsys, tmp_path):
+    """S = 1000 Pa, sigma_Y = 200 Pa, eta_p = 10 Pa s, rho = 1500 kg/m^3: l0 = 8.2 mm; a
+    layer 3 cm thick at 45 degrees has the wall stress rho g sin(theta) H0 = 0.31 S."""
+    import math
+
+    fit = {"parameters": {"S": 1000.0, "sigma_Y": 200.0, "eta_p": 10.0}}
+    path = tmp_path / "fit.json"
+    path.write_text(json.dumps(fit))
+    out = tmp_path / "si.nc"
+    argv = ["incline", "--fit", str(path), "--density", "1500", "--thickness-m", "0.03",
+            "--length-m", "0.1", "--t-end", "2", "--cells", "4", "--samples", "2"]
+    assert main([*argv, "--json", "--out", str(out)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    l0 = 10.0 / math.sqrt(1500.0 * 1000.0)
+    assert data["l0_m"] == pytest.approx(l0) and data["tau0_s"] == pytest.approx(0.01)
+    g_x = 1500 * 9.80665 * l0 / 1000 * math.sin(0.7854)
+    assert data["yield_thickness_m"] == pytest.approx(shear_yield_stress(0.2) / g_x * l0)
+    assert data["thickness_m"] == pytest.approx(data["thickness"] * l0)
+    import xarray as xr
+
+    with xr.open_dataset(out) as ds:
+        assert ds["x_m"].attrs["units"] == "m" and float(ds["l0_m"]) == pytest.approx(l0)
+    assert main(["incline", "--thickness-m", "0.03"]) == 2  # metres need the material
+    assert main(["incline", "--fit", str(path), "--thickness-m", "0.03"]) == 2  # and all of them
+    assert "--length-m" in capsys.readouterr().err

@@ -10,19 +10,39 @@ from natmetric.scenes.layer2d.flow import _yield_height, run_layer2d
 
 @pytest.fixture(scope="module")
 def coarse():
-    return run_layer2d(t_star=50.0, t_end=100.0, cells=15, columns=4)
+    # Fig. E's layer forced for T* = 50, 30 cells across (dx = h/30), kappa = 200 S
+    return run_layer2d(t_star=50.0, t_end=100.0, cells=30, columns=2, kappa=200.0)
 
 
 def test_a_layer_uniform_in_xi_stays_uniform_and_yields_where_the_column_does(coarse):
     s = coarse.summary()
     assert s["status"] == "ok" and s["area_drift"] < 1e-2
     assert s["xi_spread_2d"] < 1e-6  # uniform in xi to round-off
-    dz = 5.0 / 15
+    dz = 5.0 / 30
     assert abs(s["yield_height_2d"] - s["yield_height_column"]) < dz  # within one cell
-    # the forced flow is the column's to a few per cent in the bulk; the wall value
-    # carries the material point method's boundary-layer error (the docs' table)
-    assert abs(s["alpha_max_residual_error"]) < 0.2
     assert s["largest_strain"] > 5  # sustained shear: no tangling
+
+
+def test_the_layer_reduces_to_the_columns_fig_e_observables(coarse):
+    # the wall's value of alpha while forced, and the residual alpha, within 1 % at 30
+    # cells (the docs' table: 0.03 % and 0.65 % at 90 cells, kappa = 800 S)
+    s = coarse.summary()
+    assert abs(s["alpha_wall_forced_error"]) < 0.01
+    assert abs(s["alpha_max_residual_error"]) < 0.01
+    assert s["max_j_error"] < 3e-3
+
+
+def test_the_two_rows_of_points_in_a_cell_shear_alike(coarse):
+    # the velocity gradient of the B-splines is exact for a parabolic profile: no odd-even
+    # pattern between the rows of a cell (APIC's C would give +-0.5 % in alpha)
+    import numpy as np
+
+    r = coarse.run
+    forced = (r.times >= 25.0) & (r.times <= 37.5)
+    alpha = -np.log(r.fields["bzz"])[forced].mean(axis=(0, 1))
+    step = np.diff(alpha[:12])  # from row to row: smooth, not alternating
+    kink = np.abs(step[1:-1] - 0.5 * (step[:-2] + step[2:]))
+    assert kink.max() < 0.1 * np.abs(step).mean()
 
 
 def test_the_yield_height_interpolates_where_eps_falls_below_yield():

@@ -11,23 +11,26 @@ def cmd_incline(args: argparse.Namespace) -> int:
 
     if args.out:  # checked before anything runs
         check_output(args.out, (".nc",), "--out")
+    from natmetric.studies.flags import metres_inputs
+
+    material, density = metres_inputs(args)
     result = run_incline(args.h, args.length, args.gravity, args.angle, args.yield_,
                          kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
                          samples=args.samples)  # fmt: skip
     if args.out:
         from natmetric.studies.dataset import to_netcdf
 
-        to_netcdf(result.to_dataset(), args.out)
+        to_netcdf(result.to_dataset(material, density), args.out)
     from natmetric.studies.flags import print_summary
 
-    return print_summary(result.summary(), args.json)
+    return print_summary(result.summary(material, density), args.json)
 
 
 def add_commands(sub) -> None:
     """Add ``incline`` to the command line's subparsers."""
     from natmetric.numerics.problem import DEFAULT_SAMPLES, MAX_CELLS_2D, MIN_CELLS_2D
     from natmetric.scenes.incline.params import PARAMS
-    from natmetric.studies.flags import param_arguments
+    from natmetric.studies.flags import metres_arguments, param_arguments
 
     ic = sub.add_parser("incline", help="a finite layer on an incline thins until it stops at "
                                         "its yield thickness")  # fmt: skip
@@ -37,6 +40,8 @@ def add_commands(sub) -> None:
                          "(default 8)")  # fmt: skip
     ic.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
                     help=f"output times, in [2, 100000] (default {DEFAULT_SAMPLES})")
+    metres_arguments(ic, {"h": ("thickness", "the layer's thickness H0"),
+                          "length": ("length", "the layer's length")}, "layer")
     ic.add_argument("--out", help="write the run as a netCDF file (default: none)")
     ic.add_argument("--json", action="store_true", help="print one JSON object")
     ic.set_defaults(func=cmd_incline, flag_aliases={"yield": "yield_"})

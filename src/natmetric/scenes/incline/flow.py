@@ -34,22 +34,32 @@ class InclineResult:
     thickness: np.ndarray
     ends: np.ndarray
 
-    def summary(self) -> dict:
-        """The JSON object of ``natmetric incline --json``."""
+    def summary(self, material=None, density: float | None = None) -> dict:
+        """The JSON object of ``natmetric incline --json``; with a ``material`` and its
+        ``density``, the thicknesses and ends in metres and the units l0 (m) and tau0 (s)."""
         from natmetric.numerics.windows import finite_or_none
 
         k = self.run.reached - 1
         h = float(self.thickness[k])
-        return {**self.run.summary(), "yield_thickness": self.h_f,
-                "thickness": finite_or_none(h),
-                "thickness_error": finite_or_none(h / self.h_f - 1),
-                "tail": finite_or_none(float(self.ends[k, 0])),
-                "front": finite_or_none(float(self.ends[k, 1])),
-                "final_speed": finite_or_none(float(self.run.max_speed[k]))}  # fmt: skip
+        tail, front = float(self.ends[k, 0]), float(self.ends[k, 1])
+        out = {**self.run.summary(), "yield_thickness": self.h_f,
+               "thickness": finite_or_none(h),
+               "thickness_error": finite_or_none(h / self.h_f - 1),
+               "tail": finite_or_none(tail), "front": finite_or_none(front),
+               "final_speed": finite_or_none(float(self.run.max_speed[k]))}  # fmt: skip
+        if material is not None and density is not None:
+            l0 = material.l0(density)
+            out.update({"l0_m": l0, "tau0_s": material.tau0,
+                        "yield_thickness_m": self.h_f * l0,
+                        "thickness_m": finite_or_none(h * l0),
+                        "tail_m": finite_or_none(tail * l0),
+                        "front_m": finite_or_none(front * l0)})  # fmt: skip
+        return out
 
     def to_dataset(self, material=None, density: float | None = None):
-        """The run's Dataset with the thickness history and H_f."""
-        return self.run.to_dataset(material, density, values=self.summary(),
+        """The run's Dataset with the thickness history and H_f (and SI forms with a
+        ``material`` and its ``density``)."""
+        return self.run.to_dataset(material, density, values=self.summary(material, density),
                                    series={"thickness_history": self.thickness})  # fmt: skip
 
 

@@ -24,9 +24,9 @@ def add_commands(sub) -> None:
     ly = sub.add_parser("layer2d", help="the slope's layer on the 2-D solver against the 1-D "
                                         "column (Fig. E's observables)")  # fmt: skip
     param_arguments(ly, PARAMS, ("h", "forcing", "yield", "t_star", "kappa", "t_end"))
-    ly.add_argument("--cells", type=int, default=45,
+    ly.add_argument("--cells", type=int, default=90,
                     help=f"cells across the layer, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
-                         "(default 45)")  # fmt: skip
+                         "(default 90)")  # fmt: skip
     ly.add_argument("--columns", type=int, default=8,
                     help="label columns along the period, in [1, 1000] (default 8)")
     ly.add_argument("--json", action="store_true", help="print one JSON object")

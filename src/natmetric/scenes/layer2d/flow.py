@@ -71,8 +71,8 @@ def _yield_height(zeta: np.ndarray, eps: np.ndarray, yield_: float) -> float:
 
 
 def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
-                t_star: float = 100.0, *, columns: int = 8, cells: int = 45,
-                kappa: float = 50.0, t_end: float = 200.0,
+                t_star: float = 100.0, *, columns: int = 8, cells: int = 90,
+                kappa: float = 800.0, t_end: float = 200.0,
                 committed: bool = True) -> LayerComparison:  # fmt: skip
     """The layer on ``columns`` label columns of ``cells`` cells across H, and the column."""
     from natmetric.declaration.registry import declared

@@ -112,27 +112,22 @@ class SlumpResult:
     def to_dataset(self, material=None, density: float | None = None):
         """The run's Dataset (natmetric.studies.plane.PlaneRun.to_dataset) with the runout
         and height histories and the comparison with theory as results."""
-        return self.run.to_dataset(material, density, values=self.summary(),
+        return self.run.to_dataset(material, density, values=self.summary(material, density),
                                    series={"runout_history": self.runout,
                                            "height_history": self.height})  # fmt: skip
 
 
-#: standard gravity (m/s^2), for a block given in metres
-STANDARD_GRAVITY = 9.80665
-
 
 def model_inputs(material, density: float, height_m: float, half_width_m: float,
-                 g: float = STANDARD_GRAVITY) -> dict[str, float]:  # fmt: skip
+                 g: float | None = None) -> dict[str, float]:  # fmt: skip
     """A block in metres of a material (SI, natmetric.studies.units.Material) of
-    ``density`` (kg/m^3) under gravity ``g`` (m/s^2), in the model's units: h and width
-    in l0, rho g in S/l0, sigma_Y/S; converted here, at the edge."""
-    from natmetric.params import check_number
+    ``density`` (kg/m^3) under gravity ``g`` (m/s^2; standard gravity by default), in the
+    model's units: h and width in l0, rho g in S/l0, sigma_Y/S; converted at the edge."""
+    from natmetric.studies.units import STANDARD_GRAVITY, body_in_model_units
 
-    height_m = check_number("height_m", height_m, "> 0", "m")
-    half_width_m = check_number("half_width_m", half_width_m, "> 0", "m")
-    l0 = material.l0(density)
-    return {"h": height_m / l0, "width": half_width_m / l0,
-            "gravity": density * g * l0 / material.S, "yield_": material.yield_}  # fmt: skip
+    return body_in_model_units(material, density, {"height_m": ("h", height_m),
+                                                   "half_width_m": ("width", half_width_m)},
+                               STANDARD_GRAVITY if g is None else g)  # fmt: skip
 
 
 def front(x: np.ndarray) -> np.ndarray:
