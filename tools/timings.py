@@ -119,6 +119,7 @@ COMMANDS: dict[str, Command] = {
                      ("fig_slump.png",),
                      ("natmetric", "slump", "--t-end", "20", "--cells", "8", "--json",
                       "--figure", "{out}/fig_slump.png")),
+    "layer2d": Command(("natmetric", "layer2d", "--json"), quick=()),
     "mutate": Command(("python", "tools/mutate.py"), quick=()),
 }
 #: the gallery: (title, figure file in docs/, the command that draws it), in page order

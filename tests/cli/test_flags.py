@@ -49,8 +49,8 @@ ALWAYS = {
     "couette": {"--h", "--speed", "--yield", "--t-end", "--cells", "--json"},
     "slump": {"--kappa", "--slip", "--t-end", "--cells", "--samples", "--fit", "--out",
               "--figure", "--json"},
-    "incline": {"--angle", "--kappa", "--slip", "--t-end", "--cells", "--samples", "--fit",
-                "--out", "--json"},
+    "incline": {"--angle", "--kappa", "--slip", "--t-end", "--cells", "--samples", "--reach",
+                "--fit", "--out", "--json"},
     "layer2d": {"--h", "--forcing", "--yield", "--t-star", "--kappa", "--t-end", "--cells",
                 "--columns", "--json"},
 }  # fmt: skip

@@ -43,5 +43,17 @@ def test_the_walls_value_puts_a_navier_parabola_on_its_condition(slip, c, dx):
     b = 1.0
     a = slip * b
     v1, v2 = a + b * dx + c * dx**2, a + 2 * b * dx + 4 * c * dx**2
-    assert _wall_value(1, np.array([1.0, -slip, 0.0]), v1, v2, dx) == pytest.approx(a, abs=1e-12)
-    assert _wall_value(2, np.array([1.0, -slip, 0.0]), v1, v2, dx) == v1  # no normal gradient
+    cond = np.array([1.0, -slip, 0.0])
+    assert _wall_value(1, cond, v1, v2, dx, True) == pytest.approx(a, abs=1e-12)
+    assert _wall_value(2, cond, v1, v2, dx, True) == v1  # no normal gradient
+
+
+@settings(deadline=None)
+@given(st.floats(0.0, 10.0), st.floats(0.05, 1.0))
+def test_a_film_one_row_thick_reads_its_wall_on_a_line_not_on_an_empty_row(slip, dx):
+    # a plug U = 1 whose second row is empty (its velocity 0, not the paste's): the line
+    # through the wall and the first row keeps the wall's value between 0 and the paste's
+    cond = np.array([1.0, -slip, 0.0])
+    wall = _wall_value(1, cond, 1.0, 0.0, dx, False)
+    assert 0.0 <= wall <= 1.0
+    assert wall == pytest.approx(slip / (slip + dx))  # U = slip (1 - U)/dx

@@ -249,7 +249,7 @@ def p2g(P, G, dt):
             bx, bz, fx, fz, wx, wz = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
             sxx, sxz, szz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])
             J = Jp[p]
-            trL = Cp[p, 0] + Cp[p, 3]
+            trL = Cp[p, 0] + Cp[p, 3]  # APIC's divergence: the one the grid's work sees
             sv = J * (kappa * (J - 1.0) + zeta_b * trL)
             k = -dt * Vp[p] * 4.0 * inv * inv
             m = mp[p]
@@ -274,14 +274,17 @@ def p2g(P, G, dt):
 
 
 @njit(cache=True)
-def _wall_value(kind, cond, v1, v2, dx):
+def _wall_value(kind, cond, v1, v2, dx, parabola):
     """The wall node's value under a f + c f' + e = 0 (``cond`` = a, c, e), f' the inward
     derivative of the parabola through the wall and the two rows above it (v1, v2), as
-    the ghost rows are."""
+    the ghost row is; of the line through the wall and v1 where the second row holds no
+    paste (``parabola`` False: a film one row of points thick)."""
     a, c, e = cond[0], cond[1], cond[2]
-    if kind == 1:
+    if kind != 1:
+        return v1
+    if parabola:
         return -(0.5 * c * (4.0 * v1 - v2) / dx + e) / (a - 1.5 * c / dx)
-    return v1
+    return -(c * v1 / dx + e) / (a - c / dx)
 
 
 @njit(cache=True)
@@ -337,14 +340,17 @@ def grid_update(G, dt, gx, gz):
                 continue
             free = gv[i, GHOST, comp]
             v1, v2 = gv[i, GHOST + 1, comp], gv[i, GHOST + 2, comp]
-            wall = _wall_value(kind, walls[comp], v1, v2, dx)
+            parabola = g[i, GHOST + 2, 2] > 0.0
+            wall = _wall_value(kind, walls[comp], v1, v2, dx, parabola)
             gv[i, GHOST, comp] = wall
-            if kind == 1:  # the parabola through the wall value and the two rows above
+            # the ghost row a point next to the wall reads (one at z < -dx/2 is off the grid,
+            # so the row below it is never read)
+            if kind == 1 and parabola:  # the parabola through the wall and the two rows
                 gv[i, GHOST - 1, comp] = 3.0 * wall - 3.0 * v1 + v2
-                gv[i, GHOST - 2, comp] = 6.0 * wall - 8.0 * v1 + 3.0 * v2
+            elif kind == 1:  # the line through the wall and the row above
+                gv[i, GHOST - 1, comp] = 2.0 * wall - v1
             else:  # even: no normal gradient
                 gv[i, GHOST - 1, comp] = v1
-                gv[i, GHOST - 2, comp] = v2
             lost += g[i, GHOST, 2] * (free - wall) * wall
     return lost
 

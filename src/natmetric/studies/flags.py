@@ -120,14 +120,14 @@ def print_summary(summary: dict, as_json: bool) -> int:
 
 
 def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[str, str]],
-                     body: str) -> None:  # fmt: skip
+                     body: str, params=None) -> None:  # fmt: skip
     """``--fit``, ``--density`` and one ``--STEM-m`` per length of a body given in metres.
 
     ``lengths`` maps each model length parameter to (its flag's stem, what it is): for the
     slump {"h": ("height", "the block's height H0"), ...}.  With ``--fit`` the model's
     lengths, ``--gravity`` and ``--yield`` come from the metres and the fit's material, so
     typing them is refused, and so are the metres without a fit (:func:`metres_inputs`
-    converts)."""
+    converts, and checks what it gives against ``params``, the scene's parameters)."""
     flags = [f"--{stem}-m" for stem, _ in lengths.values()]
     parser.add_argument("--fit", metavar="FIT.json", default=None,
                         help=f"a fit's material (natmetric fit --json): the {body} is then "
@@ -144,7 +144,7 @@ def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[s
                          "and the material is the fit's"),
             Idle(("--density", *flags), lambda a: a.fit is None,
                  "without --fit: metres convert with a fit's material"))  # fmt: skip
-    parser.set_defaults(metres=(lengths, body))
+    parser.set_defaults(metres=(lengths, body, params or {}))
 
 
 def metres_inputs(args: argparse.Namespace):
@@ -155,14 +155,25 @@ def metres_inputs(args: argparse.Namespace):
         return None, None
     from natmetric.studies.units import body_in_model_units, read_material
 
-    lengths, body = args.metres
+    lengths, body, params = args.metres
     metres = {f"{stem.replace('-', '_')}_m": param for param, (stem, _) in lengths.items()}
-    if args.density is None or any(getattr(args, d) is None for d in metres):
-        flags = ", ".join(f"--{d[:-2].replace('_', '-')}-m" for d in metres)
-        raise NatmetricInputError(f"a {body} in metres needs --density and {flags} with --fit",
-                                  ("density", *metres))  # fmt: skip
+    missing = [f"--{d[:-2].replace('_', '-')}-m" for d in metres if getattr(args, d) is None]
+    if args.density is None:
+        missing.insert(0, "--density")
+    if missing:
+        raise NatmetricInputError(f"a {body} in metres with --fit also needs "
+                                  f"{', '.join(missing)}", ("density", *metres))  # fmt: skip
     material = read_material(args.fit).material
     given = {d: (param, getattr(args, d)) for d, param in metres.items()}
     for k, v in body_in_model_units(material, args.density, given).items():
+        name = "yield" if k == "yield_" else k
+        if name in params:
+            try:
+                params[name].check(name, v)
+            except NatmetricInputError as err:
+                raise NatmetricInputError(
+                    f"the {body} in metres, with the fit's material, is outside the model's "
+                    f"range: {err} (set by --density and the --*-m lengths)",
+                    ("density", *metres)) from None
         setattr(args, k, v)
     return material, args.density

@@ -219,6 +219,12 @@ PLANE_INFO = {
     "tail": ("upslope end of the layer", "l0"),
     "front": ("downslope end of the layer", "l0"),
     "final_speed": ("largest speed of the paste at the end", "l0/tau0"),
+    "thickness_spread": ("spread (max - min) of the thickness over the middle third at the "
+                         "end, over H_f", "1"),
+    "thickness_spread_history": ("spread (max - min) of the thickness over the middle third",
+                                 "l0"),
+    "middle_speed": ("largest speed of the middle third of the layer at the end", "l0/tau0"),
+    "middle_speed_history": ("largest speed of the middle third of the layer", "l0/tau0"),
 }  # fmt: skip
 
 
@@ -422,25 +428,40 @@ def top_edge(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return x[:, -1], top
 
 
+def _highest(px: np.ndarray, pz: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
+    """The highest of the points (px, pz) in each bin (-inf where there is none)."""
+    idx = np.floor((px - bins[0]) / width).astype(int)
+    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(pz)
+    h = np.full(len(bins), -np.inf)
+    np.maximum.at(h, idx[ok], pz[ok])
+    return h
+
+
+def _bridged(h: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """``h`` with its empty bins (-inf) between filled ones interpolated, -inf beyond."""
+    filled = np.isfinite(h)
+    if not filled.any():
+        return h
+    first, last = np.flatnonzero(filled)[[0, -1]]
+    out = h.copy()
+    out[first:last + 1] = np.interp(centres[first:last + 1], centres[filled], h[filled])
+    return out
+
+
 def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
     """h at the centres of the bins (their left edges, ``width`` wide: one grid cell): the
     highest of the free-surface points in each bin, the top row's edges (:func:`top_edge`)
     and the right side's (xi = L, each point plus half its distance to its neighbour
-    inside), a bin without one interpolated between its neighbours; 0 beyond the ends."""
-    tx, tz = top_edge(x, z)
-    if x.shape[0] > 1:  # the right side: a free surface too (the front of a slump)
-        rx = x[-1, :] + 0.5 * (x[-1, :] - x[-2, :])
-        tx, tz = np.concatenate([tx, rx]), np.concatenate([tz, z[-1, :]])
-    idx = np.floor((tx - bins[0]) / width).astype(int)
-    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(tz)
-    h = np.full(len(bins), -np.inf)
-    np.maximum.at(h, idx[ok], tz[ok])
-    filled = np.isfinite(h)
-    if not filled.any():
-        return np.zeros(len(bins))
+    inside), a bin without one interpolated between its neighbours; 0 beyond the ends.
+    The top row (without its corner on the right side) is bridged first and the right
+    side raises it only: a face folded under the deposit (the foot of a slumped block,
+    its corner) does not pull the surface down to itself."""
     centres = bins + 0.5 * width
-    out = np.interp(centres, centres[filled], h[filled])
-    first, last = np.flatnonzero(filled)[[0, -1]]
-    out[:first] = 0.0
-    out[last + 1:] = 0.0
-    return out
+    if x.shape[0] == 1:  # one label column: its top alone
+        h = _bridged(_highest(*top_edge(x, z), bins, width), centres)
+    else:
+        h = _bridged(_highest(*top_edge(x[:-1], z[:-1]), bins, width), centres)
+        rx = x[-1, :] + 0.5 * (x[-1, :] - x[-2, :])
+        rz = np.append(z[-1, :-1], top_edge(x[-1:], z[-1:])[1])  # the corner: its edge
+        h = _bridged(np.maximum(h, _highest(rx, rz, bins, width)), centres)
+    return np.where(np.isfinite(h), h, 0.0)

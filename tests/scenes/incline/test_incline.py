@@ -7,7 +7,7 @@ import pytest
 
 from natmetric.cli import main
 from natmetric.errors import NatmetricInputError
-from natmetric.scenes.incline.flow import middle_thickness, run_incline
+from natmetric.scenes.incline.flow import middle_motion, middle_thickness, run_incline
 from natmetric.studies.plane import shear_yield_stress
 
 
@@ -19,8 +19,10 @@ def test_the_layer_elongates_and_thins_keeping_its_area():
     assert s["yield_thickness"] == pytest.approx(shear_yield_stress(0.2) / g_x)
     assert s["front"] > 8.5 and r.thickness[-1] < r.thickness[0]  # it flows downhill, thins
     assert r.thickness[0] == pytest.approx(1.0, abs=1e-9)  # the top edge of the layer at rest
+    assert s["middle_speed"] > 0 and s["thickness_spread"] >= 0  # still moving, at 15 tau0
     ds = r.to_dataset()
     assert ds["thickness_history"].dims == ("time",) and float(ds["yield_thickness"]) > 0
+    assert ds["middle_speed_history"].attrs["scale"] == "l0/tau0"
 
 
 def test_the_middle_third_is_measured_away_from_the_ends():
@@ -31,6 +33,15 @@ def test_the_middle_third_is_measured_away_from_the_ends():
     assert (h, lo, hi) == pytest.approx((0.8, 0.0, 9.0))
 
 
+def test_the_middle_thirds_spread_and_speed():
+    x = np.tile(np.linspace(0, 9, 10)[:, None], (1, 4))
+    z = np.tile(np.linspace(0.1, 0.7, 4)[None, :], (10, 1))
+    spread, speed = middle_motion(x, z, x - 0.5, z, 2.0)  # uniform, moved 0.5 in 2
+    assert spread == pytest.approx(0.0, abs=1e-12) and speed == pytest.approx(0.25)
+    z[4, -1] += 0.2  # a bump in the middle third: its edge 0.3 higher (half a row above)
+    assert middle_motion(x, z, x, z, 1.0) == pytest.approx((0.3, 0.0))
+
+
 def test_a_layer_that_cannot_flow_or_would_run_away_is_refused(capsys):
     with pytest.raises(NatmetricInputError, match="never flows"):
         run_incline(yield_=0.5)
@@ -38,6 +49,8 @@ def test_a_layer_that_cannot_flow_or_would_run_away_is_refused(capsys):
         run_incline(h=3.0)
     assert main(["incline", "--angle", "2"]) == 2
     assert "--angle" in capsys.readouterr().err
+    assert main(["incline", "--reach", "-1"]) == 2
+    assert "reach" in capsys.readouterr().err
     assert main(["incline", "--t-end", "2", "--cells", "4", "--samples", "2", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["status"] == "ok"
 
@@ -63,7 +76,16 @@ def test_a_layer_in_metres_of_a_fitted_material_runs_converted_at_the_edge(capsy
     import xarray as xr
 
     with xr.open_dataset(out) as ds:
-        assert ds["x_m"].attrs["units"] == "m" and float(ds["l0_m"]) == pytest.approx(l0)
+        assert ds["x_m"].attrs["units"] == "m" and ds.attrs["l0_m"] == pytest.approx(l0)
     assert main(["incline", "--thickness-m", "0.03"]) == 2  # metres need the material
     assert main(["incline", "--fit", str(path), "--thickness-m", "0.03"]) == 2  # and all of them
     assert "--length-m" in capsys.readouterr().err
+
+
+def test_metres_out_of_the_models_range_are_refused_naming_what_sets_them(capsys, tmp_path):
+    path = tmp_path / "soft.json"  # S = 10 Pa: rho g l0 / S = 120 S/l0, beyond (0, 10]
+    path.write_text(json.dumps({"parameters": {"S": 10.0, "sigma_Y": 2.0, "eta_p": 10.0}}))
+    assert main(["incline", "--fit", str(path), "--density", "1500", "--thickness-m", "0.03",
+                 "--length-m", "0.1"]) == 2  # fmt: skip
+    err = capsys.readouterr().err
+    assert "gravity" in err and "--density" in err and "outside the model's range" in err

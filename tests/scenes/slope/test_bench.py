@@ -23,6 +23,8 @@ def test_bench_quick_reports_every_peer(capsys):
         assert math.isfinite(out[key]) and out[key] > 0, key
     assert "pyclaw_cell_updates_per_s" in out and out["pyclaw"]
     assert out["numpy_batch_cell_updates_per_s"] > 0
+    assert out["plane_point_updates_per_s"] > 0 and out["plane"]["wide_material_points"] > 0
+    assert "plane_parallel_efficiency_wide" in out["ratios"]
     assert not [k for k in out if "goal" in k]
     assert out["mol_matched"]["error"] <= out["matched_kernel"]["error"]
     # the ratios are the kernel's speed over each peer's, from the reported figures

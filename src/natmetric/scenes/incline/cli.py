@@ -16,7 +16,7 @@ def cmd_incline(args: argparse.Namespace) -> int:
     material, density = metres_inputs(args)
     result = run_incline(args.h, args.length, args.gravity, args.angle, args.yield_,
                          kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
-                         samples=args.samples)  # fmt: skip
+                         samples=args.samples, reach=args.reach)  # fmt: skip
     if args.out:
         from natmetric.studies.dataset import to_netcdf
 
@@ -40,8 +40,11 @@ def add_commands(sub) -> None:
                          "(default 8)")  # fmt: skip
     ic.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
                     help=f"output times, in [2, 100000] (default {DEFAULT_SAMPLES})")
+    ic.add_argument("--reach", type=float, default=None,
+                    help="how far (l0) the grid extends beyond the layer's initial front, in "
+                         "(0, 1e4] (default: 1.5 times its growth to H_f, plus 4 H0)")
     metres_arguments(ic, {"h": ("thickness", "the layer's thickness H0"),
-                          "length": ("length", "the layer's length")}, "layer")
+                          "length": ("length", "the layer's length")}, "layer", PARAMS)
     ic.add_argument("--out", help="write the run as a netCDF file (default: none)")
     ic.add_argument("--json", action="store_true", help="print one JSON object")
     ic.set_defaults(func=cmd_incline, flag_aliases={"yield": "yield_"})

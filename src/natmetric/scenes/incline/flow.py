@@ -8,7 +8,8 @@ introduction (the shallow arrested shapes with their end caps: Hogg & Matson
 2009, J. Non-Newtonian Fluid Mech. 158, 101).  :func:`run_incline` integrates the
 declared scene (natmetric.scenes.incline.declaration) through the driver and
 reports the thickness of the middle third of the layer (the mean height of its
-free surface there) against H_f, the layer's ends, and how fast it still moves.
+free surface there) against H_f, how uniform it is there (the spread of that
+height), the layer's ends, and how fast it still moves, there and anywhere.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ class InclineResult:
     h_f: float
     thickness: np.ndarray
     ends: np.ndarray
+    #: [time, 2]: the middle third's spread of thickness and its largest speed
+    motion: np.ndarray
 
     def summary(self, material=None, density: float | None = None) -> dict:
         """The JSON object of ``natmetric incline --json``; with a ``material`` and its
@@ -46,7 +49,9 @@ class InclineResult:
                "thickness": finite_or_none(h),
                "thickness_error": finite_or_none(h / self.h_f - 1),
                "tail": finite_or_none(tail), "front": finite_or_none(front),
-               "final_speed": finite_or_none(float(self.run.max_speed[k]))}  # fmt: skip
+               "final_speed": finite_or_none(float(self.run.max_speed[k])),
+               "thickness_spread": finite_or_none(float(self.motion[k, 0]) / self.h_f),
+               "middle_speed": finite_or_none(float(self.motion[k, 1]))}  # fmt: skip
         if material is not None and density is not None:
             l0 = material.l0(density)
             out.update({"l0_m": l0, "tau0_s": material.tau0,
@@ -57,27 +62,48 @@ class InclineResult:
         return out
 
     def to_dataset(self, material=None, density: float | None = None):
-        """The run's Dataset with the thickness history and H_f (and SI forms with a
-        ``material`` and its ``density``)."""
-        return self.run.to_dataset(material, density, values=self.summary(material, density),
-                                   series={"thickness_history": self.thickness})  # fmt: skip
+        """The run's Dataset with the thickness history and H_f (and the SI forms of the
+        positions and the units with a ``material`` and its ``density``)."""
+        return self.run.to_dataset(material, density, values=self.summary(),
+                                   series={"thickness_history": self.thickness,
+                                           "thickness_spread_history": self.motion[:, 0],
+                                           "middle_speed_history": self.motion[:, 1]})  # fmt: skip
+
+
+def _middle(x: np.ndarray) -> tuple[float, float, float, float]:
+    """(tail, front, and the middle third's bounds) of a layer of points at x."""
+    lo, hi = float(x.min()), float(x.max())
+    return lo, hi, lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
 
 
 def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
     """(thickness of the middle third, tail, front) of a layer of material points at x, z
     [xi, zeta]: the mean over the middle third of its extent of the top row's edge (each
     top point plus half its distance to the point below it)."""
-    lo, hi = float(x.min()), float(x.max())
-    a, b = lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
+    lo, hi, a, b = _middle(x)
     tx, top = top_edge(x, z)
     mid = (tx >= a) & (tx <= b)
     return float(np.mean(top[mid])), lo, hi
 
 
+def middle_motion(x: np.ndarray, z: np.ndarray, x0: np.ndarray, z0: np.ndarray,
+                  dt: float) -> tuple[float, float]:  # fmt: skip
+    """(the spread max - min of the top edge over the middle third, the largest speed of
+    its points since the sample ``dt`` earlier at x0, z0): whether the layer far from its
+    ends is uniform, and whether it has stopped."""
+    _, _, a, b = _middle(x)
+    tx, top = top_edge(x, z)
+    mid = (tx >= a) & (tx <= b)
+    inside = (x >= a) & (x <= b)
+    speed = np.hypot(x - x0, z - z0)[inside].max() / dt if dt > 0 else np.nan
+    return float(np.ptp(top[mid])), float(speed)
+
+
 def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
                 angle: float = 0.7854, yield_: float = 0.2, *, kappa: float = 400.0,
                 slip: float = 0.0625, t_end: float = 1000.0, cells: int = 8,
-                samples: int = 100, committed: bool = True) -> InclineResult:  # fmt: skip
+                samples: int = 100, reach: float | None = None,
+                committed: bool = True) -> InclineResult:  # fmt: skip
     """Run the layer from rest to ``t_end``; its thickness far from its ends against H_f.
 
     Parameters
@@ -91,6 +117,10 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
         sigma_Y/S, the bulk modulus (S), the slip length (l0), the end (tau0).
     cells, samples : int
         Grid cells across H0; output times.
+    reach : float, optional
+        How far (l0) the grid extends down the slope beyond the layer's initial front; a
+        run whose paste passes it stops as ``unresolved``.  By default 1.5 times the
+        growth of the layer to H_f, plus 4 H0 for its caps.
     """
     from natmetric.declaration.registry import declared
     from natmetric.studies.plane import run_plane
@@ -106,12 +136,20 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
             f"shear {tau:g} S and S (below: the layer never flows; above: it runs away)",
             ("gravity", "angle", "h", "yield"))
     h_f = tau / g_x
-    reach = 1.5 * length * (h / h_f - 1) + 4 * h  # the layer's growth to H_f, and its caps
+    if reach is None:  # the layer's growth to H_f, and its caps
+        reach = 1.5 * length * (h / h_f - 1) + 4 * h
+    from natmetric.params import check_number
+
+    reach = check_number("reach", reach, "(0, 1e4]", "l0")
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
                     samples=samples, committed=committed)  # fmt: skip
     k = run.reached
     thick = np.full(len(run.times), np.nan)
     ends = np.full((len(run.times), 2), np.nan)
+    motion = np.full((len(run.times), 2), np.nan)
     for j in range(k):
         thick[j], ends[j, 0], ends[j, 1] = middle_thickness(run.x[j], run.z[j])
-    return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends)
+        if j:
+            motion[j] = middle_motion(run.x[j], run.z[j], run.x[j - 1], run.z[j - 1],
+                                      run.times[j] - run.times[j - 1])  # fmt: skip
+    return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends, motion=motion)

@@ -22,8 +22,9 @@ rho G_x H : sigma_Y : S = 0.6 : 0.3 : 1) with the same scheme on the same grid
 * ``plane``: the same layer on the 2-D label space (the registry's ``layer2d`` scene,
   the material point method, 8 label columns periodic along the slope): its
   material-point updates per second on 1 and 2 threads, their parallel
-  efficiency, and its cost per label column over the 1-D column kernel's on the
-  same layer, grid and time.
+  efficiency (and again on a layer wide enough to run on 2 threads by default),
+  and its cost per label column over the 1-D column kernel's on the same layer,
+  grid and time.
 
 A cell update is one node advanced by one time step.  Each timing is the best of
 ``repeats`` runs.
@@ -229,38 +230,60 @@ def pyclaw_speed(
     }
 
 
-def plane_speed(cells: int = 45, t_end: float = 20.0, columns: int = 8) -> dict:
-    """The 2-D solver on the slope's layer (Fig. E's case: h = 5, 0.6 : 0.3 : 1) on 1 and 2
-    threads, and the 1-D column kernel on the same layer: seconds per label column over
-    the column's (each run's compile excluded: a warm-up run first)."""
+def _plane_threads(sc, vals, cells: int, t_end: float) -> dict[int, object]:
+    """The 2-D run of ``vals`` on 1 and (where there are 2) 2 threads, each after a warm-up
+    run (its compile excluded): threads -> run."""
     import numba
 
-    from natmetric.declaration.registry import declared
     from natmetric.studies.plane import run_plane
+
+    out = {}
+    for threads in sorted({1, min(2, numba.get_num_threads())}):
+        run_plane(sc, vals, 0.05, cells=cells, samples=2, committed=True, threads=threads)
+        out[threads] = run_plane(sc, vals, t_end, cells=cells, samples=2, committed=True,
+                                 threads=threads)  # fmt: skip
+    return out
+
+
+def plane_speed(cells: int = 45, t_end: float = 20.0, columns: int = 8,
+                wide_columns: int = 300, wide_t_end: float = 0.5) -> dict:  # fmt: skip
+    """The 2-D solver on the slope's layer (Fig. E's case: h = 5, 0.6 : 0.3 : 1) on 1 and 2
+    threads, and the 1-D column kernel on the same layer: seconds per label column over
+    the column's; and the parallel efficiency again on a layer ``wide_columns`` wide
+    (by default 45 x 300 cells: 54 000 material points, above PARALLEL_MIN_POINTS, where
+    a run uses both threads; the quick bench's is far smaller)."""
+    from natmetric.declaration.registry import declared
     from natmetric.studies.run import run as run_scene
 
     sc = declared("layer2d")
-    vals = sc.values({"width": 5.0 / cells * columns, "t_end": t_end})
-    most = numba.get_num_threads()
-    walls, updates = {}, {}
-    for threads in sorted({1, min(2, most)}):
-        run_plane(sc, vals, 0.05, cells=cells, samples=2, committed=True, threads=threads)
-        r = run_plane(sc, vals, t_end, cells=cells, samples=2, committed=True, threads=threads)
-        walls[threads] = r.wall_seconds
-        updates[threads] = r.steps * r.x[0].size / r.wall_seconds
+    runs = _plane_threads(sc, sc.values({"width": 5.0 / cells * columns, "t_end": t_end}),
+                          cells, t_end)  # fmt: skip
+    wide = _plane_threads(sc, sc.values({"width": 5.0 / cells * wide_columns,
+                                         "t_end": wide_t_end}), cells, wide_t_end)
     col_args = ({"h": 5.0, "forcing": 0.6, "yield": 0.3, "t_star": 100.0}, t_end, cells)
     run_scene(declared("slope"), col_args[0], t_end=0.1, cells=cells, committed=True)  # warm
     col = run_scene(declared("slope"), *col_args[:2], cells=cells, committed=True)
-    one = walls[1]
+    one, r = runs[1].wall_seconds, runs[1]
+
+    def efficiency(rs: dict) -> float | None:
+        return rs[1].wall_seconds / (2 * rs[2].wall_seconds) if 2 in rs else None
+
+    def updates(run) -> float:
+        return run.steps * run.x[0].size / run.wall_seconds
+
     return {
-        "plane_point_updates_per_s": updates[1],
-        "plane_point_updates_per_s_2_threads": updates.get(2),
-        "plane_parallel_efficiency": one / (2 * walls[2]) if 2 in walls else None,
+        "plane_point_updates_per_s": updates(r),
+        "plane_point_updates_per_s_2_threads": updates(runs[2]) if 2 in runs else None,
+        "plane_parallel_efficiency": efficiency(runs),
+        "plane_parallel_efficiency_wide": efficiency(wide),
         "plane_cost_per_column_vs_1d": (one / columns) / col.wall_seconds,
         "plane": {"cells": cells, "columns": columns, "t_end": t_end,
                   "material_points": int(r.x[0].size), "steps": r.steps,
-                  "seconds_1_thread": one, "seconds_2_threads": walls.get(2),
-                  "column_seconds": col.wall_seconds, "column_steps": col.steps},
+                  "seconds_1_thread": one,
+                  "seconds_2_threads": runs[2].wall_seconds if 2 in runs else None,
+                  "column_seconds": col.wall_seconds, "column_steps": col.steps,
+                  "wide_material_points": int(wide[1].x[0].size), "wide_steps": wide[1].steps,
+                  "wide_seconds": {k: v.wall_seconds for k, v in wide.items()}},
     }  # fmt: skip
 
 
@@ -272,7 +295,7 @@ def run(quick: bool = False) -> dict:
         out.update(matched_mol(cells=25, t_end=2.0, ref_cells=200, mol_cells=(25, 50),
                                rtols=(1e-3,)))  # fmt: skip
         out.update(parallel_efficiency(n_cases=4))
-        out.update(plane_speed(cells=9, t_end=2.0))
+        out.update(plane_speed(cells=9, t_end=2.0, wide_columns=40, wide_t_end=0.2))
     else:
         out.update(plane_speed())
         out.update(kernel_speed())
@@ -303,6 +326,7 @@ def run(quick: bool = False) -> dict:
         ),
         "parallel_efficiency": out["parallel_efficiency"],
         "plane_parallel_efficiency": out["plane_parallel_efficiency"],
+        "plane_parallel_efficiency_wide": out["plane_parallel_efficiency_wide"],
         "plane_cost_per_column_vs_1d": out["plane_cost_per_column_vs_1d"],
     }
     out["ratios"] = ratios

@@ -52,7 +52,8 @@ def add_commands(sub) -> None:
     sl.add_argument("--samples", type=int, default=DEFAULT_SAMPLES,
                     help=f"output times, in [2, 100000] (default {DEFAULT_SAMPLES})")
     metres_arguments(sl, {"h": ("height", "the block's height H0"),
-                          "width": ("half-width", "the block's half-width L0")}, "block")
+                          "width": ("half-width", "the block's half-width L0")},
+                     "block", PARAMS)
     sl.add_argument("--out", help="write the run as a netCDF file (default: none)")
     sl.add_argument("--figure",
                     help="draw the deposit and its history to this file (default: none)")

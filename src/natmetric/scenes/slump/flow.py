@@ -112,7 +112,7 @@ class SlumpResult:
     def to_dataset(self, material=None, density: float | None = None):
         """The run's Dataset (natmetric.studies.plane.PlaneRun.to_dataset) with the runout
         and height histories and the comparison with theory as results."""
-        return self.run.to_dataset(material, density, values=self.summary(material, density),
+        return self.run.to_dataset(material, density, values=self.summary(),
                                    series={"runout_history": self.runout,
                                            "height_history": self.height})  # fmt: skip
 

@@ -1,0 +1,38 @@
+"""natmetric.studies.plane: the free surface of a deposit of material points."""
+
+import numpy as np
+import pytest
+
+from natmetric.studies.plane import free_surface, shear_yield_stress
+
+
+def _slab(n: int = 8):
+    """A slab of n label columns 0.1..2.9 and two rows at z = 0.25, 0.75: its top edge is
+    1.0 (the top row plus half its distance to the row below)."""
+    x = np.tile(np.linspace(0.1, 2.9, n)[:, None], (1, 2))
+    z = np.tile(np.array([0.25, 0.75])[None, :], (n, 1))
+    return x, z
+
+
+def test_the_free_surface_is_the_top_edge_bridged_and_zero_beyond_the_ends():
+    x, z = _slab()
+    bins = np.arange(0.0, 4.0, 0.25)
+    h = free_surface(x, z, bins, 0.25)
+    assert h[:12] == pytest.approx(1.0) and (h[13:] == 0).all()
+
+
+def test_a_face_folded_under_the_deposit_does_not_pull_the_surface_down():
+    x, z = _slab()
+    # the right side, its top corner too, folded under the middle of the deposit, in a
+    # bin [1.0, 1.25) that no other top-row point reaches (they are 0.4 apart)
+    x[-1, :] = [1.1, 1.15]
+    z[-1, :] = [0.02, 0.06]
+    bins = np.arange(0.0, 4.0, 0.25)
+    h = free_surface(x, z, bins, 0.25)
+    inside = (bins + 0.125 > 0.1) & (bins + 0.125 < 2.5)
+    assert h[inside] == pytest.approx(1.0)  # bridged over the folded face, not its 0.08
+
+
+def test_the_yield_stress_in_shear_is_slightly_below_sigma_y():
+    assert shear_yield_stress(0.2) == pytest.approx(0.2 * np.sqrt(4.04) / 2.04)
+    assert shear_yield_stress(0.0) == 0.0
