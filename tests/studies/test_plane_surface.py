@@ -1,4 +1,4 @@
-"""natmetric.studies.plane: the free surface of a deposit of material points."""
+"""natmetric.studies.plane: the free surface of a deposit, the yield stress in shear."""
 
 import numpy as np
 import pytest
