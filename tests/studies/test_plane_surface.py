@@ -1,4 +1,4 @@
-"""natmetric.studies.plane: the free surface of a deposit, the yield stress in shear."""
+"""natmetric.studies.plane: the free surface of a deposit, the yield stress in shear, walls."""
 
 import numpy as np
 import pytest
@@ -36,3 +36,15 @@ def test_a_face_folded_under_the_deposit_does_not_pull_the_surface_down():
 def test_the_yield_stress_in_shear_is_slightly_below_sigma_y():
     assert shear_yield_stress(0.2) == pytest.approx(0.2 * np.sqrt(4.04) / 2.04)
     assert shear_yield_stress(0.0) == 0.0
+
+
+def test_a_wall_with_a_negative_slip_length_is_refused():
+    from natmetric.declaration.registry import declared
+    from natmetric.errors import NatmetricInputError
+    from natmetric.studies.plane import wall_arrays
+
+    sc = declared("slump")
+    walls, kinds = wall_arrays(sc, [(0, 1, 1.0, -0.0625, 0.0), (1, 1, 1.0, 0.0, 0.0)])
+    assert kinds == [1, 1] and walls[0, 1] == -0.0625  # U - slip d_U, W = 0
+    with pytest.raises(NatmetricInputError, match=r"slip length -0\.1 < 0"):
+        wall_arrays(sc, [(0, 1, 1.0, 0.1, 0.0)])  # U + 0.1 d_U

@@ -237,6 +237,24 @@ def shear_yield_stress(yield_: float) -> float:
     return yield_ * math.sqrt(4.0 + y2) / (2.0 + y2)
 
 
+def wall_arrays(scene: Scene, conditions) -> tuple[np.ndarray, list[int]]:
+    """The wall's conditions (component, kind, a, c, e of a f + c f' + e = 0, f' the
+    inward derivative; the generated ``wall_conditions``) as the grid's [2, 3] array and
+    kinds; a slip length -c/a below zero is refused: such a wall would drive the paste."""
+    walls = np.zeros((2, 3))
+    kinds = [0, 0]
+    names = list(scene.velocities.values())
+    for comp, kind, a, c, e in conditions:
+        if kind == 1 and c * a > 0:
+            raise NatmetricInputError(
+                f"scene {scene.name}: the wall condition on {names[comp]} has the slip length "
+                f"{-c / a:g} < 0 (a f + c f' + e = 0, f' the inward derivative, needs "
+                "c/a <= 0: U - slip*d_U with slip >= 0)", tuple(scene.params))  # fmt: skip
+        kinds[comp] = kind
+        walls[comp] = (a, c, e)
+    return walls, kinds
+
+
 def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float]):
     """The material points filling the label rectangle and the grid over the reach."""
     from natmetric.numerics.problem import PlaneGrid, PlaneParticles
@@ -271,12 +289,8 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     if kappa is None:
         raise NatmetricInputError(f"scene {scene.name}: a 2-D scene declares the bulk modulus "
                                   "kappa (its pressure)", ("kappa",))  # fmt: skip
-    walls = np.zeros((2, 3))
-    kinds = [0, 0]
     p_scene = [vals[n] for n in scene.params]
-    for comp, kind, a, c, e in kernel.wall_conditions(np.array(p_scene)):
-        kinds[comp] = kind
-        walls[comp] = (a, c, e)
+    walls, kinds = wall_arrays(scene, kernel.wall_conditions(np.array(p_scene)))
     zeta_b = 0.25 * math.sqrt(kappa + 1.0) * dx  # damps the pressure waves at the grid scale
     geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi])
     conf = np.array([int(periodic), nxper, kinds[0], kinds[1], int(bool(kernel.SYMMETRY)),
