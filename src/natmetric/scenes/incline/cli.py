@@ -11,7 +11,7 @@ def cmd_incline(args: argparse.Namespace) -> int:
 
     if args.out:  # checked before anything runs
         check_output(args.out, (".nc",), "--out")
-    from natmetric.studies.flags import metres_inputs
+    from natmetric.studies.flags import metres_inputs, print_summary
 
     material, density = metres_inputs(args)
     result = run_incline(args.h, args.length, args.gravity, args.angle, args.yield_,
@@ -21,8 +21,6 @@ def cmd_incline(args: argparse.Namespace) -> int:
         from natmetric.studies.dataset import to_netcdf
 
         to_netcdf(result.to_dataset(material, density), args.out)
-    from natmetric.studies.flags import print_summary
-
     return print_summary(result.summary(material, density), args.json)
 
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from natmetric.errors import NatmetricInputError
+from natmetric.params import check_number
 from natmetric.studies.plane import shear_yield_stress, top_edge
 
 #: the part of the deposit where it is uniform: its middle third
@@ -70,20 +71,21 @@ class InclineResult:
                                            "middle_speed_history": self.motion[:, 1]})  # fmt: skip
 
 
-def _middle(x: np.ndarray) -> tuple[float, float, float, float]:
-    """(tail, front, and the middle third's bounds) of a layer of points at x."""
+def _middle_edge(x: np.ndarray, z: np.ndarray):
+    """(tail, front, the top edge (:func:`top_edge`) over the middle third of the layer's
+    extent, which of the points lie in that third) of material points at x, z."""
     lo, hi = float(x.min()), float(x.max())
-    return lo, hi, lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
+    a, b = lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
+    tx, top = top_edge(x, z)
+    return lo, hi, top[(tx >= a) & (tx <= b)], (x >= a) & (x <= b)
 
 
 def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
     """(thickness of the middle third, tail, front) of a layer of material points at x, z
     [xi, zeta]: the mean over the middle third of its extent of the top row's edge (each
     top point plus half its distance to the point below it)."""
-    lo, hi, a, b = _middle(x)
-    tx, top = top_edge(x, z)
-    mid = (tx >= a) & (tx <= b)
-    return float(np.mean(top[mid])), lo, hi
+    lo, hi, top, _ = _middle_edge(x, z)
+    return float(np.mean(top)), lo, hi
 
 
 def middle_motion(x: np.ndarray, z: np.ndarray, x0: np.ndarray, z0: np.ndarray,
@@ -91,12 +93,9 @@ def middle_motion(x: np.ndarray, z: np.ndarray, x0: np.ndarray, z0: np.ndarray,
     """(the spread max - min of the top edge over the middle third, the largest speed of
     its points since the sample ``dt`` earlier at x0, z0): whether the layer far from its
     ends is uniform, and whether it has stopped."""
-    _, _, a, b = _middle(x)
-    tx, top = top_edge(x, z)
-    mid = (tx >= a) & (tx <= b)
-    inside = (x >= a) & (x <= b)
+    _, _, top, inside = _middle_edge(x, z)
     speed = np.hypot(x - x0, z - z0)[inside].max() / dt if dt > 0 else np.nan
-    return float(np.ptp(top[mid])), float(speed)
+    return float(np.ptp(top)), float(speed)
 
 
 def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
@@ -138,8 +137,6 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
     h_f = tau / g_x
     if reach is None:  # the layer's growth to H_f, and its caps
         reach = 1.5 * length * (h / h_f - 1) + 4 * h
-    from natmetric.params import check_number
-
     reach = check_number("reach", reach, "(0, 1e4]", "l0")
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
                     samples=samples, committed=committed)  # fmt: skip

@@ -13,7 +13,7 @@ def cmd_slump(args: argparse.Namespace) -> int:
         check_output(args.out, (".nc",), "--out")
     if args.figure:
         check_output(args.figure, (".png", ".pdf", ".svg"), "--figure")
-    from natmetric.studies.flags import metres_inputs
+    from natmetric.studies.flags import metres_inputs, print_summary
 
     material, density = metres_inputs(args)
     result = run_slump(args.h, args.width, args.gravity, args.yield_, kappa=args.kappa,
@@ -27,8 +27,6 @@ def cmd_slump(args: argparse.Namespace) -> int:
         from natmetric.scenes.slump.figures import slump_figure
 
         slump_figure(result, args.figure)
-    from natmetric.studies.flags import print_summary
-
     return print_summary(result.summary(material, density), args.json)
 
 

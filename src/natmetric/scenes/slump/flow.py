@@ -35,6 +35,7 @@ import numpy as np
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.slump.params import PARAMS
 from natmetric.studies.plane import shear_yield_stress, top_edge
+from natmetric.studies.units import STANDARD_GRAVITY, body_in_model_units
 
 #: the fit of the approach to arrest uses the samples after this fraction of the run
 FIT_FROM = 0.25
@@ -119,15 +120,13 @@ class SlumpResult:
 
 
 def model_inputs(material, density: float, height_m: float, half_width_m: float,
-                 g: float | None = None) -> dict[str, float]:  # fmt: skip
+                 g: float = STANDARD_GRAVITY) -> dict[str, float]:  # fmt: skip
     """A block in metres of a material (SI, natmetric.studies.units.Material) of
-    ``density`` (kg/m^3) under gravity ``g`` (m/s^2; standard gravity by default), in the
-    model's units: h and width in l0, rho g in S/l0, sigma_Y/S; converted at the edge."""
-    from natmetric.studies.units import STANDARD_GRAVITY, body_in_model_units
-
+    ``density`` (kg/m^3) under gravity ``g`` (m/s^2), in the model's units: h and width
+    in l0, rho g in S/l0, sigma_Y/S; converted at the edge."""
     return body_in_model_units(material, density, {"height_m": ("h", height_m),
                                                    "half_width_m": ("width", half_width_m)},
-                               STANDARD_GRAVITY if g is None else g)  # fmt: skip
+                               g)  # fmt: skip
 
 
 def front(x: np.ndarray) -> np.ndarray:
