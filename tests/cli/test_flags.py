@@ -51,8 +51,7 @@ ALWAYS = {
               "--figure", "--json"},
     "incline": {"--angle", "--kappa", "--slip", "--t-end", "--cells", "--samples", "--reach",
                 "--fit", "--out", "--json"},
-    "layer2d": {"--h", "--forcing", "--yield", "--t-star", "--kappa", "--t-end", "--cells",
-                "--columns", "--json"},
+    "layer2d": {"--t-star", "--kappa", "--t-end", "--cells", "--columns", "--fit", "--json"},
 }  # fmt: skip
 for _protocol, _own in {"flow-curve": {"--rates"}, "startup": {"--rate", "--t-end"},
                         "creep": {"--stress", "--t-end"},
@@ -77,6 +76,10 @@ IDLE = [
       for flag in ("--h", "--length", "--gravity", "--yield")],
     *[("incline", flag, ["incline", flag, "1"], f"{flag} does nothing without --fit")
       for flag in ("--density", "--thickness-m", "--length-m")],
+    *[("layer2d", flag, ["layer2d", "--fit", FIT, flag, "1"], f"{flag} does nothing with --fit")
+      for flag in ("--h", "--forcing", "--yield")],
+    *[("layer2d", flag, ["layer2d", flag, "1"], f"{flag} does nothing without --fit")
+      for flag in ("--density", "--thickness-m", "--angle")],
     ("verify", "--topic", ["verify", "--list", "--topic", "slope"],
      "--topic does nothing with --list"),
     ("verify", "--latex", ["verify", "--brief", "--latex"], "--latex does nothing with --brief"),

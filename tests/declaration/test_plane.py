@@ -14,6 +14,8 @@ from natmetric.declaration.scene import (
     Condition,
     FieldValue,
     FreeSurface,
+    LeftTensor,
+    NaturalMetricFamily,
     Periodic,
     Scene,
     Symmetry,
@@ -97,6 +99,8 @@ def test_a_navier_slip_is_read_as_linear_wall_coefficients():
     ({"boundary": (*WALLS[:2], FreeSurface(at="side"))}, "sides of a 2-D"),
     ({"boundary": (*WALLS[:3], Periodic(), Symmetry())}, "periodic"),
     ({"params": {**PARAMS, "g0": Param(0.3), "lxx": Param(0.0)}}, "velocity gradient"),
+    ({"state": LeftTensor(variables={"alpha": "-log(b[1, 1])", "sigma": "b[0, 1]"})},
+     "integrates the natural left tensor b itself"),
 ])  # fmt: skip
 def test_a_declaration_the_material_point_method_cannot_take_is_refused_by_name(changes, match):
     with pytest.raises(NatmetricInputError, match=match):
@@ -119,3 +123,33 @@ def test_a_scene_without_width_keeps_its_digest():
     before = "98a708b8ede24966848f7c790cecd15d05acade231740c2d5979761cae564dc3"
     assert declared("couette").digest() == before
     assert block().digest() != block(width="h").digest()
+
+
+ALPHA, BETA = sp.symbols("alpha beta", real=True)
+P, Q, R = sp.symbols("p q r", real=True)
+#: the paper's det-1 family in its (alpha, beta) form, and a full one (L D L^T, det free)
+DET1 = sp.Matrix([[sp.exp(-ALPHA), BETA], [BETA, (1 + BETA**2) * sp.exp(ALPHA)]])
+FULL = sp.Matrix([[sp.exp(P), Q * sp.exp(P)], [Q * sp.exp(P), Q**2 * sp.exp(P) + sp.exp(R)]])
+
+
+@pytest.mark.parametrize(("matrix", "params"), [(DET1, (ALPHA, BETA)), (FULL, (P, Q, R))])
+def test_a_natural_metric_family_is_validated_on_the_isochoric_tangent_map(matrix, params):
+    """As in 1-D: the family is checked (det(g_nat g^-1) = 1 (r2) on det F = 1 (k6b), its
+    (d7) rates, the chain rule to b's) and the kernel integrates b: the same point law."""
+    law = derive(block(state=NaturalMetricFamily(matrix=matrix, params=params)))
+    plain = derive(block())
+    assert law.point.rates == plain.point.rates and law.fields == plane.FIELDS
+    checked = [w for w, _ in law.checks if w.startswith("natural-metric family")]
+    assert any("chain rule" in w for w in checked)
+    assert any("det(g_nat g^-1) = 1" in w for w in checked) == (len(params) == 2)
+
+
+def test_a_family_that_is_not_a_natural_metric_is_refused():
+    from natmetric.errors import DeterminantError, NotSymmetricError
+
+    not_det1 = sp.Matrix([[sp.exp(-ALPHA), BETA], [BETA, sp.exp(ALPHA)]])  # det 1 - beta^2
+    with pytest.raises(DeterminantError):
+        derive(block(state=NaturalMetricFamily(matrix=not_det1, params=(ALPHA, BETA))))
+    skew = sp.Matrix([[sp.exp(-ALPHA), BETA], [-BETA, (1 - BETA**2) * sp.exp(ALPHA)]])
+    with pytest.raises(NotSymmetricError):
+        derive(block(state=NaturalMetricFamily(matrix=skew, params=(ALPHA, BETA))))

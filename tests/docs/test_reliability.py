@@ -39,9 +39,9 @@ def missing_tests(table: list[list[str]]) -> list[str]:
     return out
 
 
-def test_the_class_list_has_its_86_classes_numbered_in_order():
+def test_the_class_list_has_its_88_classes_numbered_in_order():
     table = rows()
-    assert [int(c[0]) for c in table] == list(range(1, 87))
+    assert [int(c[0]) for c in table] == list(range(1, 89))
     assert sum(OPEN in c[2] for c in table) == 1
 
 

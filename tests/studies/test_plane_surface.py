@@ -1,9 +1,10 @@
-"""natmetric.studies.plane: the free surface of a deposit, the yield stress in shear, walls."""
+"""natmetric.studies.plane: the free surface of a deposit, the yield stress in shear, walls,
+and the natural metric kept at every sample."""
 
 import numpy as np
 import pytest
 
-from natmetric.studies.plane import free_surface, shear_yield_stress
+from natmetric.studies.plane import free_surface, not_definite, shear_yield_stress
 
 
 def _slab(n: int = 8):
@@ -48,3 +49,15 @@ def test_a_wall_with_a_negative_slip_length_is_refused():
     assert kinds == [1, 1] and walls[0, 1] == -0.0625  # U - slip d_U, W = 0
     with pytest.raises(NatmetricInputError, match=r"slip length -0\.1 < 0"):
         wall_arrays(sc, [(0, 1, 1.0, 0.1, 0.0)])  # U + 0.1 d_U
+
+
+def test_a_sample_where_b_is_not_positive_definite_is_named_with_its_time_and_labels():
+    shape = (3, 2, 4)  # [time, xi, zeta]; the last sample not reached (NaN)
+    fields = {"bxx": np.ones(shape), "bzz": np.ones(shape), "bxz": np.zeros(shape)}
+    for f in fields.values():
+        f[2] = np.nan
+    times, xi, zeta = np.array([0.0, 1.0, 2.0]), np.array([0.5, 1.5]), np.arange(4) + 0.5
+    assert not_definite(fields, times, xi, zeta) == ""
+    fields["bxz"][1, 1, 2] = 1.5  # det b = 1 - 2.25 < 0: not a natural metric
+    msg = not_definite(fields, times, xi, zeta)
+    assert "t = 1 tau0" in msg and "(1.5, 2.5)" in msg

@@ -9,6 +9,10 @@ momentum equation (d1), is reduced to what each material point needs:
    r = F(t) xi with d_t F = L F; that homogeneous scene is derived by
    natmetric.declaration.law.derive (steps 1-4), and its rates of the
    natural left tensor b must be free of F: d_t b = L b + b L^T + nu (K 1 - b);
+   the kernel integrates b itself, and a declared natural-metric family is
+   validated as in 1-D (symmetric, det(g_nat g^-1) = 1 for a det-1 family, its
+   (d7) rates and the chain rule through them giving b's rates) on the tangent
+   map of the incompressible paste, det F = 1 (k6b);
 2. **stress**: (d6) pushed forward, F P F^T, plus the elastic stress of (e6),
    S (F g_nat^-1 F^T - 1), is isotropic (checked for a generic F and g_nat):
    P is (e6) up to the pressure, which incompressibility (k6b) fixes; the
@@ -26,7 +30,7 @@ momentum equation (d1), is reduced to what each material point needs:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
@@ -35,6 +39,8 @@ from natmetric.declaration.scene import (
     Condition,
     FieldValue,
     FreeSurface,
+    LeftTensor,
+    NaturalMetricFamily,
     Periodic,
     Scene,
     Symmetry,
@@ -136,29 +142,43 @@ class DerivedPlane:
         return out
 
 
-def point_scene(scene: Scene) -> Scene:
+def point_scene(scene: Scene, isochoric: bool = False) -> Scene:
     """The homogeneous scene of a 2-D scene's tangent map at one material point: the map
     r = F(t) xi with d_t F = L F, L's components parameters (``GRADIENT``), the same
-    state, law and other parameters; no body force (it enters the momentum only)."""
+    state, law and other parameters; no body force (it enters the momentum only).
+
+    ``isochoric``: the tangent map of the incompressible paste (k6b), det F = 1 with
+    F_zz = (1 + F_xz F_zx)/F_xx and L traceless (L_zz = -L_xx), the map the kernel's b
+    follows (its isochoric velocity gradient, det b = 1): where a det-1 natural-metric
+    family, det(g_nat g^-1) = 1 (r2), is checked."""
     xi, zeta = scene.labels
-    f = {n: sp.Function(n)(T) for n in ("Fxx", "Fxz", "Fzx", "Fzz")}
+    names = ("Fxx", "Fxz", "Fzx") if isochoric else ("Fxx", "Fxz", "Fzx", "Fzz")
+    f = {n: sp.Function(n)(T) for n in names}
+    if isochoric:
+        f["Fzz"] = (1 + f["Fxz"] * f["Fzx"]) / f["Fxx"]
     lxx, lxz, lzx, lzz = (sp.Symbol(n, real=True) for n in GRADIENT)
+    if isochoric:
+        lzz = -lxx
     taken = set(GRADIENT) & set(scene.params)
     if taken:
         raise PlaneDerivationError(
             f"scene {scene.name}: the parameter names {', '.join(sorted(taken))} are the "
             "velocity gradient's in a 2-D scene; rename them")
+    used = GRADIENT[:3] if isochoric else GRADIENT
     gradient = {n: Param(0.0, "1/tau0", "", f"the velocity gradient's {n[1:]} component")
-                for n in GRADIENT}  # fmt: skip
+                for n in used}  # fmt: skip
+    drive = {f["Fxx"]: lxx * f["Fxx"] + lxz * f["Fzx"],
+             f["Fxz"]: lxx * f["Fxz"] + lxz * f["Fzz"],
+             f["Fzx"]: lzx * f["Fxx"] + lzz * f["Fzx"],
+             f["Fzz"]: lzx * f["Fxz"] + lzz * f["Fzz"]}  # fmt: skip
+    if isochoric:
+        del drive[f["Fzz"]]
     return Scene(
         name=f"{scene.name}_point",
         labels=scene.labels,
         map=(f["Fxx"] * xi + f["Fxz"] * zeta, f["Fzx"] * xi + f["Fzz"] * zeta),
         params={**gradient, **scene.params},
-        drive={f["Fxx"]: lxx * f["Fxx"] + lxz * f["Fzx"],
-               f["Fxz"]: lxx * f["Fxz"] + lxz * f["Fzz"],
-               f["Fzx"]: lzx * f["Fxx"] + lzz * f["Fzx"],
-               f["Fzz"]: lzx * f["Fxz"] + lzz * f["Fzz"]},
+        drive=drive,
         state=scene.state,
         plasticity=scene.plasticity,
         observables=scene.observables,
@@ -305,14 +325,20 @@ def derive_plane(scene: Scene, derive) -> DerivedPlane:
     (natmetric.declaration.law.derive, which hands itself over)."""
     if scene.n_d != 2:
         raise PlaneDerivationError(f"scene {scene.name}: a 2-D label space needs two labels")
-    if type(scene.state).__name__ != "LeftTensor" or scene.state.variables:
+    if scene.state.variables:
         raise PlaneDerivationError(
             f"scene {scene.name}: the material point method integrates the natural left "
-            "tensor b itself (state=LeftTensor() without variables)")
+            "tensor b itself (a state without variables: LeftTensor() or a "
+            "NaturalMetricFamily)")
     moved = _check_map(scene)
     velocities = tuple(moved.values())
     checks: list[tuple[str, str]] = []
-    point = derive(point_scene(scene))
+    point = derive(point_scene(replace(scene, state=LeftTensor())))
+    if isinstance(scene.state, NaturalMetricFamily):
+        family = derive(point_scene(scene, isochoric=True))
+        checks += [(f"natural-metric family on the isochoric tangent map: {w}", how)
+                   for w, how in family.checks
+                   if "famil" in w or "unused component" in w]  # fmt: skip
     if point.fields != FIELDS:
         raise PlaneDerivationError(f"scene {scene.name}: the point law's fields are {point.fields}")
     F_names = {"Fxx", "Fxz", "Fzx", "Fzz"}

@@ -120,14 +120,16 @@ def print_summary(summary: dict, as_json: bool) -> int:
 
 
 def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[str, str]],
-                     body: str, params=None) -> None:  # fmt: skip
+                     body: str, params=None,
+                     replaced: tuple[str, ...] = ("--gravity", "--yield")) -> None:  # fmt: skip
     """``--fit``, ``--density`` and one ``--STEM-m`` per length of a body given in metres.
 
     ``lengths`` maps each model length parameter to (its flag's stem, what it is): for the
     slump {"h": ("height", "the block's height H0"), ...}.  With ``--fit`` the model's
-    lengths, ``--gravity`` and ``--yield`` come from the metres and the fit's material, so
-    typing them is refused, and so are the metres without a fit (:func:`metres_inputs`
-    converts, and checks what it gives against ``params``, the scene's parameters)."""
+    lengths and the ``replaced`` flags (``--gravity`` and ``--yield``) come from the metres
+    and the fit's material, so typing them is refused, and so are the metres without a fit
+    (:func:`metres_inputs` converts, and checks what it gives against ``params``, the
+    scene's parameters)."""
     flags = [f"--{stem}-m" for stem, _ in lengths.values()]
     parser.add_argument("--fit", metavar="FIT.json", default=None,
                         help=f"a fit's material (natmetric fit --json): the {body} is then "
@@ -139,7 +141,7 @@ def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[s
         parser.add_argument(f"--{stem}-m", type=float, default=None,
                             help=f"{what} in metres, > 0 (with --fit; default: none)")
     model = [f"--{p.replace('_', '-')}" for p in lengths]
-    declare(parser, Idle((*model, "--gravity", "--yield"), lambda a: a.fit is not None,
+    declare(parser, Idle((*model, *replaced), lambda a: a.fit is not None,
                          f"with --fit: the {body} is given in metres ({', '.join(flags)}) "
                          "and the material is the fit's"),
             Idle(("--density", *flags), lambda a: a.fit is None,

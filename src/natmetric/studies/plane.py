@@ -8,7 +8,8 @@ kernel (natmetric.numerics.mpm).  At each output time it keeps every particle's
 position and fields, and the free surface h(x, t): the top of the paste over
 bins of one grid cell, from the label rectangle's top row (the free surface).
 The result reports how the run ended (``ok``,
-``non-finite``, or ``unresolved`` with when, where and why), the largest strain
+``non-finite``, ``unresolved`` with when, where and why, or ``not-positive-definite``
+where b left the natural metrics at a sample), the largest strain
 reached, the area's drift, the largest |J - 1| and the energy budget, and gives
 the fields as an xarray Dataset on (time, xi, zeta).
 """
@@ -417,7 +418,11 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                       f"{parts.x[p, 1]:.4g}): {REASONS.get(why, 'unknown')}")  # fmt: skip
     elif traj.status != OK:
         unresolved = f"stopped at t = {traj.t:.6g} tau0: {STATUS[traj.status]}"
-    return PlaneRun(scene=scene, params=dict(vals), status=STATUS[traj.status], times=times,
+    status = STATUS[traj.status]
+    lost = not_definite(keep, times, xi, zeta)
+    if lost:
+        status, unresolved = "not-positive-definite", lost
+    return PlaneRun(scene=scene, params=dict(vals), status=status, times=times,
                     xi=xi, zeta=zeta, x=keep["x"], z=keep["z"],
                     fields={n: keep[n] for n in ("bxx", "bzz", "bxz")}, surface=surface,
                     bins=bins, kinetic=diag["kinetic"], elastic=diag["elastic"],
@@ -426,6 +431,21 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                     budget=traj.budget, cells=cells, dx=dx,
                     steps=traj.steps, wall_seconds=traj.wall_seconds,
                     unresolved=unresolved)  # fmt: skip
+
+
+def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarray) -> str:
+    """Where the natural left tensor b of the samples ``fields`` (bxx, bzz, bxz [time, xi,
+    zeta]; NaN where not reached) first stops being positive definite, or "": the state
+    has left the natural metrics (a declared family's range), as in 1-D."""
+    bxx, bzz, bxz = fields["bxx"], fields["bzz"], fields["bxz"]
+    with np.errstate(invalid="ignore"):
+        bad = (bxx <= 0) | (bxx * bzz - bxz * bxz <= 0)
+    if not bad.any():
+        return ""
+    k, i, j = np.argwhere(bad)[0]
+    return (f"the natural left tensor b is not positive definite at t = {times[k]:.4g} "
+            f"tau0, labels (xi, zeta) = ({xi[i]:.4g}, {zeta[j]:.4g}): the state left the "
+            "natural metrics")  # fmt: skip
 
 
 def labels_of(xi: np.ndarray, zeta: np.ndarray, p: int) -> str:

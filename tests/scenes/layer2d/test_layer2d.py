@@ -60,3 +60,31 @@ def test_layer2d_from_the_command_line(capsys):
                  "--json"]) == 0  # fmt: skip
     data = json.loads(capsys.readouterr().out)
     assert data["status"] == "ok" and "alpha_wall_forced_column" in data
+
+
+def test_a_layer_in_metres_on_a_slope_runs_converted_at_the_edge(capsys, tmp_path):
+    """S = 1000 Pa, sigma_Y = 300 Pa, eta_p = 10 Pa s, rho = 1500 kg/m^3 (l0 = 8.2 mm): a
+    layer 4 cm thick at 1.2 rad has the wall stress rho g sin(theta) H = 548 Pa, 0.55 S."""
+    import math
+
+    path = tmp_path / "fit.json"
+    path.write_text(json.dumps({"parameters": {"S": 1000.0, "sigma_Y": 300.0, "eta_p": 10.0}}))
+    argv = ["layer2d", "--fit", str(path), "--density", "1500", "--thickness-m", "0.04",
+            "--angle", "1.2", "--cells", "8", "--columns", "2", "--t-star", "4",
+            "--t-end", "8", "--json"]  # fmt: skip
+    assert main(argv) == 0
+    data = json.loads(capsys.readouterr().out)
+    l0 = 10.0 / math.sqrt(1500.0 * 1000.0)
+    assert data["l0_m"] == pytest.approx(l0) and data["thickness_m"] == pytest.approx(0.04)
+    assert data["forcing_pa"] == pytest.approx(1500 * 9.80665 * math.sin(1.2) * 0.04)
+    assert data["yield_height_2d_m"] == pytest.approx(data["yield_height_2d"] * l0)
+
+
+def test_a_layer_in_metres_needs_its_angle_and_a_forcing_in_range(capsys, tmp_path):
+    path = tmp_path / "fit.json"
+    path.write_text(json.dumps({"parameters": {"S": 1000.0, "sigma_Y": 300.0, "eta_p": 10.0}}))
+    base = ["layer2d", "--fit", str(path), "--density", "1500", "--thickness-m", "0.04"]
+    assert main(base) == 2
+    assert "--angle" in capsys.readouterr().err
+    assert main([*base, "--angle", "2"]) == 2
+    assert "angle" in capsys.readouterr().err

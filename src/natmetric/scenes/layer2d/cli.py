@@ -4,22 +4,36 @@ from __future__ import annotations
 
 import argparse
 
+#: the range of the slope's angle (rad) for a layer given in metres
+ANGLE_RANGE = "(0, 1.5]"
+
 
 def cmd_layer2d(args: argparse.Namespace) -> int:
-    from natmetric.scenes.layer2d.flow import run_layer2d
+    from natmetric.errors import NatmetricInputError
+    from natmetric.scenes.layer2d.flow import incline_forcing, run_layer2d
+    from natmetric.studies.flags import metres_inputs, print_summary
 
+    if args.fit is not None and args.angle is None:
+        raise NatmetricInputError("a layer in metres with --fit also needs --angle (the "
+                                  "slope's angle, rad)", ("angle",))  # fmt: skip
+    material, density = metres_inputs(args)
+    if material is not None:
+        from natmetric.params import check_number
+        from natmetric.scenes.layer2d.params import PARAMS
+
+        angle = check_number("angle", args.angle, ANGLE_RANGE, "rad")
+        args.forcing = incline_forcing(args.gravity, angle, args.h)
+        PARAMS["forcing"].check("forcing", args.forcing)
     result = run_layer2d(args.h, args.forcing, args.yield_, args.t_star, columns=args.columns,
                          cells=args.cells, kappa=args.kappa, t_end=args.t_end)  # fmt: skip
-    from natmetric.studies.flags import print_summary
-
-    return print_summary(result.summary(), args.json)
+    return print_summary(result.summary(material, density), args.json)
 
 
 def add_commands(sub) -> None:
     """Add ``layer2d`` to the command line's subparsers."""
     from natmetric.numerics.problem import MAX_CELLS_2D, MIN_CELLS_2D
     from natmetric.scenes.layer2d.params import PARAMS
-    from natmetric.studies.flags import param_arguments
+    from natmetric.studies.flags import Idle, declare, metres_arguments, param_arguments
 
     ly = sub.add_parser("layer2d", help="the slope's layer on the 2-D solver against the 1-D "
                                         "column (Fig. E's observables)")  # fmt: skip
@@ -29,5 +43,12 @@ def add_commands(sub) -> None:
                          "(default 90)")  # fmt: skip
     ly.add_argument("--columns", type=int, default=8,
                     help="label columns along the period, in [1, 1000] (default 8)")
+    metres_arguments(ly, {"h": ("thickness", "the layer's thickness H")}, "layer", PARAMS,
+                     replaced=("--forcing", "--yield"))
+    ly.add_argument("--angle", type=float, default=None,
+                    help=f"the slope's angle to the horizontal (rad), in {ANGLE_RANGE}, with "
+                         "--fit: the forcing rho g sin(angle) H (default: none)")  # fmt: skip
+    declare(ly, Idle(("--angle",), lambda a: a.fit is None,
+                     "without --fit: the forcing is given by --forcing"))
     ly.add_argument("--json", action="store_true", help="print one JSON object")
     ly.set_defaults(func=cmd_layer2d, flag_aliases={"yield": "yield_"})

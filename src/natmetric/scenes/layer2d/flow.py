@@ -25,9 +25,14 @@ class LayerComparison:
     run: object
     plane: dict
     column: dict
+    #: the layer's thickness H (l0) and its forcing rho G_x H (S)
+    h: float = 5.0
+    forcing: float = 0.6
 
-    def summary(self) -> dict:
-        """The JSON object of ``natmetric layer2d --json``."""
+    def summary(self, material=None, density: float | None = None) -> dict:
+        """The JSON object of ``natmetric layer2d --json``; with a ``material`` and its
+        ``density``, the thickness and the yield heights in metres, the forcing's wall
+        stress in Pa and the units l0 (m) and tau0 (s)."""
         from natmetric.numerics.windows import finite_or_none
 
         out = {**self.run.summary()}
@@ -37,7 +42,23 @@ class LayerComparison:
             out[f"{key}_column"] = finite_or_none(ref)
             if key != "xi_spread" and ref:
                 out[f"{key}_error"] = finite_or_none(value / ref - 1)
+        if material is not None and density is not None:
+            l0 = material.l0(density)
+            out.update({"l0_m": l0, "tau0_s": material.tau0, "thickness_m": self.h * l0,
+                        "forcing_pa": self.forcing * material.S,
+                        "yield_height_2d_m": finite_or_none(self.plane["yield_height"] * l0),
+                        "yield_height_column_m":
+                            finite_or_none(self.column["yield_height"] * l0)})  # fmt: skip
         return out
+
+
+def incline_forcing(gravity: float, angle: float, h: float) -> float:
+    """The forcing rho G_x H (S) of a layer of thickness ``h`` (l0) under rho g =
+    ``gravity`` (S/l0) on an incline at ``angle`` (rad): how a layer in metres on a slope
+    gives the paper's forcing."""
+    import math
+
+    return gravity * math.sin(angle) * h
 
 
 #: the rows of material points next to the wall whose straight line gives the wall value:
@@ -109,4 +130,4 @@ def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
     column = {"alpha_wall_forced": float(np.mean(c_alpha[cwin, 0])),
               "alpha_max_residual": float(np.max(c_alpha[-1])),
               "yield_height": _yield_height(cz, c_eps, yield_)}  # fmt: skip
-    return LayerComparison(run=r, plane=plane, column=column)
+    return LayerComparison(run=r, plane=plane, column=column, h=h, forcing=forcing)
