@@ -4,7 +4,12 @@ and the natural metric kept at every sample."""
 import numpy as np
 import pytest
 
-from natmetric.studies.plane import free_surface, not_definite, shear_yield_stress
+from natmetric.studies.plane import (
+    free_surface,
+    not_definite,
+    shear_yield_stress,
+    shear_yield_under_tension,
+)
 
 
 def _slab(n: int = 8):
@@ -61,3 +66,15 @@ def test_a_sample_where_b_is_not_positive_definite_is_named_with_its_time_and_la
     fields["bxz"][1, 1, 2] = 1.5  # det b = 1 - 2.25 < 0: not a natural metric
     msg = not_definite(fields, times, xi, zeta)
     assert "t = 1 tau0" in msg and "(1.5, 2.5)" in msg
+
+
+@pytest.mark.parametrize("y", [0.05, 0.2, 0.35])
+def test_tension_lowers_the_shear_stress_at_yield_from_steady_shears_own(y):
+    import math
+
+    tau = shear_yield_stress(y)
+    steady = 2 * tau * tau / math.sqrt(1 - tau * tau)  # b_xx - b_zz of steady shear at tau_Y
+    assert shear_yield_under_tension(y, steady) == pytest.approx(tau, rel=1e-12)
+    assert shear_yield_under_tension(y, 0.0) == pytest.approx(y / 2 * math.sqrt(4 + y * y))
+    assert shear_yield_under_tension(y, y * math.sqrt(4 + y * y)) == pytest.approx(0, abs=1e-7)
+    assert shear_yield_under_tension(y, 2 * steady) < tau  # a stretched layer yields sooner

@@ -226,6 +226,12 @@ PLANE_INFO = {
                                  "l0"),
     "middle_speed": ("largest speed of the middle third of the layer at the end", "l0/tau0"),
     "middle_speed_history": ("largest speed of the middle third of the layer", "l0/tau0"),
+    "wall_tension": ("normal stress difference (sigma_xx - sigma_zz)/S at the wall, the middle "
+                     "third's mean at the end", "S"),
+    "wall_yield": ("Eps/Y^2 at the wall, the middle third's mean at the end (1: at yield)",
+                   "1"),
+    "tension_yield_thickness": ("yield thickness of a layer carrying the wall's tension, "
+                                "s_Y(N)/(rho G_x)", "l0"),
 }  # fmt: skip
 
 
@@ -236,6 +242,16 @@ def shear_yield_stress(yield_: float) -> float:
     generated point law)."""
     y2 = yield_ * yield_
     return yield_ * math.sqrt(4.0 + y2) / (2.0 + y2)
+
+
+def shear_yield_under_tension(yield_: float, tension: float) -> float:
+    """The shear stress sigma_xz/S at which paste carrying the normal stress difference
+    ``tension`` = (sigma_xx - sigma_zz)/S = b_xx - b_zz yields, Eps = tr b - 2 = Y^2 with
+    det b = 1: sqrt(Y^2 + Y^4/4 - N^2/4).  Steady shear's own N = 2 s^2/sqrt(1 - s^2)
+    gives tau_Y (:func:`shear_yield_stress`); N = 0 the most, (Y/2) sqrt(4 + Y^2); a
+    stretched layer's larger N less: 0 at the extensional yield N = Y sqrt(4 + Y^2)."""
+    y2 = yield_ * yield_
+    return math.sqrt(max(y2 + 0.25 * y2 * y2 - 0.25 * tension * tension, 0.0))
 
 
 def wall_arrays(scene: Scene, conditions) -> tuple[np.ndarray, list[int]]:

@@ -7,7 +7,12 @@ import pytest
 
 from natmetric.cli import main
 from natmetric.errors import NatmetricInputError
-from natmetric.scenes.incline.flow import middle_motion, middle_thickness, run_incline
+from natmetric.scenes.incline.flow import (
+    middle_motion,
+    middle_thickness,
+    run_incline,
+    wall_state,
+)
 from natmetric.studies.plane import shear_yield_stress
 
 
@@ -20,17 +25,30 @@ def test_the_layer_elongates_and_thins_keeping_its_area():
     assert s["front"] > 8.5 and r.thickness[-1] < r.thickness[0]  # it flows downhill, thins
     assert r.thickness[0] == pytest.approx(1.0, abs=1e-9)  # the top edge of the layer at rest
     assert s["middle_speed"] > 0 and s["thickness_spread"] >= 0  # still moving, at 15 tau0
+    assert s["wall_tension"] > 0 and s["wall_yield"] > 0  # stretched: a streamwise tension
     ds = r.to_dataset()
     assert ds["thickness_history"].dims == ("time",) and float(ds["yield_thickness"]) > 0
     assert ds["middle_speed_history"].attrs["scale"] == "l0/tau0"
 
 
-def test_the_middle_third_is_measured_away_from_the_ends():
-    x = np.tile(np.linspace(0, 9, 10)[:, None], (1, 4))
-    z = np.tile(np.linspace(0.1, 0.7, 4)[None, :], (10, 1))  # rows 0.2 apart: edge 0.8
+def test_the_middle_third_is_the_paste_that_started_there():
+    x = np.tile(np.linspace(0, 8, 9)[:, None], (1, 4))
+    z = np.tile(np.linspace(0.1, 0.7, 4)[None, :], (9, 1))  # rows 0.2 apart: edge 0.8
     z[0] *= 3  # a thick tail outside the middle third does not count
+    x[-2:] += 20  # nor a head run off down the slope (the middle third by extent would
+    z[6] *= 0.5  # then hold the thin neck it pulls), nor that neck (labels 6..8 of 0..8)
     h, lo, hi = middle_thickness(x, z)
-    assert (h, lo, hi) == pytest.approx((0.8, 0.0, 9.0))
+    assert (h, lo, hi) == pytest.approx((0.8, 0.0, 28.0))
+
+
+def test_the_wall_state_is_the_middle_thirds_line_through_its_lowest_rows_at_z_0():
+    x = np.tile(np.linspace(0, 8, 9)[:, None], (1, 4))
+    z = np.tile(np.array([0.1, 0.3, 0.5, 0.7])[None, :], (9, 1))
+    bzz = np.ones_like(z)
+    bxx = 1.3 - z  # N = b_xx - b_zz = 0.3 - z: 0.3 at the wall
+    bxx[:3] = 5.0  # the tail's columns are not the middle third's
+    tension, at_yield = wall_state(x, z, (bxx, bzz, 0 * z), 0.5)
+    assert tension == pytest.approx(0.3) and at_yield == pytest.approx(0.3 / 0.25)
 
 
 def test_the_middle_thirds_spread_and_speed():

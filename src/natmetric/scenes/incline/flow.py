@@ -1,15 +1,18 @@
 """The finite layer on an incline run to arrest, beside its yield thickness.
 
-Far from its ends a layer on an incline is a uniform layer: it stops where the
-wall stress rho G_x h falls to the yield stress in shear tau_Y
+In lubrication theory, far from its ends a layer on an incline is a uniform layer:
+it stops where the wall stress rho G_x h falls to the yield stress in shear tau_Y
 (natmetric.studies.plane.shear_yield_stress), at H_f = tau_Y / (rho G_x) with
 G_x = g sin theta: the "freezing at a finite thickness" of the paper's
 introduction (the shallow arrested shapes with their end caps: Hogg & Matson
 2009, J. Non-Newtonian Fluid Mech. 158, 101).  :func:`run_incline` integrates the
 declared scene (natmetric.scenes.incline.declaration) through the driver and
-reports the thickness of the middle third of the layer (the mean height of its
-free surface there) against H_f, how uniform it is there (the spread of that
-height), the layer's ends, and how fast it still moves, there and anywhere.
+reports the thickness of the middle third of the layer (the paste that started
+there, by label: the mean height of its free surface) against H_f, how uniform
+it is there (the spread of that height), the layer's ends, how fast it still
+moves, there and anywhere, and the state at the wall under the middle third: a
+layer that has stretched carries a streamwise tension, which lowers the shear
+stress at which it yields (natmetric.studies.plane.shear_yield_under_tension).
 """
 
 from __future__ import annotations
@@ -21,9 +24,9 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.params import check_number
-from natmetric.studies.plane import shear_yield_stress, top_edge
+from natmetric.studies.plane import shear_yield_stress, shear_yield_under_tension, top_edge
 
-#: the part of the deposit where it is uniform: its middle third
+#: the part of the layer far from its ends: the paste of its middle third (by label)
 MIDDLE = (1 / 3, 2 / 3)
 
 
@@ -37,6 +40,10 @@ class InclineResult:
     ends: np.ndarray
     #: [time, 2]: the middle third's spread of thickness and its largest speed
     motion: np.ndarray
+    #: the middle third's mean at the wall at the end: the normal stress difference
+    #: (sigma_xx - sigma_zz)/S and Eps/Y^2 (1: at yield), and the yield thickness of a
+    #: layer carrying that tension (:func:`natmetric.studies.plane.shear_yield_under_tension`)
+    wall: dict
 
     def summary(self, material=None, density: float | None = None) -> dict:
         """The JSON object of ``natmetric incline --json``; with a ``material`` and its
@@ -52,7 +59,8 @@ class InclineResult:
                "tail": finite_or_none(tail), "front": finite_or_none(front),
                "final_speed": finite_or_none(float(self.run.max_speed[k])),
                "thickness_spread": finite_or_none(float(self.motion[k, 0]) / self.h_f),
-               "middle_speed": finite_or_none(float(self.motion[k, 1]))}  # fmt: skip
+               "middle_speed": finite_or_none(float(self.motion[k, 1])),
+               **{key: finite_or_none(v) for key, v in self.wall.items()}}  # fmt: skip
         if material is not None and density is not None:
             l0 = material.l0(density)
             out.update({"l0_m": l0, "tau0_s": material.tau0,
@@ -72,18 +80,40 @@ class InclineResult:
 
 
 def _middle_edge(x: np.ndarray, z: np.ndarray):
-    """(tail, front, the top edge (:func:`top_edge`) over the middle third of the layer's
-    extent, which of the points lie in that third) of material points at x, z."""
-    lo, hi = float(x.min()), float(x.max())
-    a, b = lo + MIDDLE[0] * (hi - lo), lo + MIDDLE[1] * (hi - lo)
-    tx, top = top_edge(x, z)
-    return lo, hi, top[(tx >= a) & (tx <= b)], (x >= a) & (x <= b)
+    """(tail, front, the top edge (:func:`top_edge`) over the layer's material middle third,
+    which of the points are in it) of material points at x, z [xi, zeta]: the paste that
+    started in the middle third of the layer's length (its label columns), so that a head
+    running off down the slope, and the neck it pulls, do not move what is measured."""
+    n = x.shape[0]
+    first = round(MIDDLE[0] * n)
+    cols = slice(first, max(round(MIDDLE[1] * n), first + 1))
+    inside = np.zeros(x.shape, dtype=bool)
+    inside[cols] = True
+    _, top = top_edge(x, z)
+    return float(x.min()), float(x.max()), top[cols], inside
+
+
+def wall_state(x: np.ndarray, z: np.ndarray, b: tuple, yield_: float) -> tuple[float, float]:
+    """(the normal stress difference (sigma_xx - sigma_zz)/S = b_xx - b_zz, Eps/Y^2) at the
+    wall, each the mean over the material middle third of its line through the two
+    lowest rows of points at z = 0; ``b`` = (b_xx, b_zz, b_xz) [xi, zeta]."""
+    *_, inside = _middle_edge(x, z)
+    cols = inside[:, 0]
+    bxx, bzz, _ = (f[cols] for f in b)
+    zz = z[cols]
+
+    def at_wall(f):
+        return f[:, 0] - zz[:, 0] * (f[:, 1] - f[:, 0]) / (zz[:, 1] - zz[:, 0])
+
+    tension = float(np.mean(at_wall(bxx - bzz)))
+    eps = float(np.mean(at_wall(bxx + bzz - 2.0)))
+    return tension, eps / (yield_ * yield_) if yield_ > 0 else math.inf
 
 
 def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
     """(thickness of the middle third, tail, front) of a layer of material points at x, z
-    [xi, zeta]: the mean over the middle third of its extent of the top row's edge (each
-    top point plus half its distance to the point below it)."""
+    [xi, zeta]: the mean over its material middle third of the top row's edge (each top
+    point plus half its distance to the point below it)."""
     lo, hi, top, _ = _middle_edge(x, z)
     return float(np.mean(top)), lo, hi
 
@@ -149,4 +179,11 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
         if j:
             motion[j] = middle_motion(run.x[j], run.z[j], run.x[j - 1], run.z[j - 1],
                                       run.times[j] - run.times[j - 1])  # fmt: skip
-    return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends, motion=motion)
+    last = max(k - 1, 0)
+    tension, at_yield = wall_state(run.x[last], run.z[last],
+                                   tuple(run.fields[n][last] for n in ("bxx", "bzz", "bxz")),
+                                   yield_)  # fmt: skip
+    wall = {"wall_tension": tension, "wall_yield": at_yield,
+            "tension_yield_thickness": shear_yield_under_tension(yield_, tension) / g_x}
+    return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends, motion=motion,
+                         wall=wall)
