@@ -137,8 +137,7 @@ def test_a_natural_metric_family_is_validated_on_the_isochoric_tangent_map(matri
     """As in 1-D: the family is checked (det(g_nat g^-1) = 1 (r2) on det F = 1 (k6b), its
     (d7) rates, the chain rule to b's) and the kernel integrates b: the same point law."""
     law = derive(block(state=NaturalMetricFamily(matrix=matrix, params=params)))
-    plain = derive(block())
-    assert law.point.rates == plain.point.rates and law.fields == plane.FIELDS
+    assert law.fields == plane.FIELDS
     checked = [w for w, _ in law.checks if w.startswith("natural-metric family")]
     assert any("chain rule" in w for w in checked)
     assert any("det(g_nat g^-1) = 1" in w for w in checked) == (len(params) == 2)

@@ -78,3 +78,35 @@ def test_tension_lowers_the_shear_stress_at_yield_from_steady_shears_own(y):
     assert shear_yield_under_tension(y, 0.0) == pytest.approx(y / 2 * math.sqrt(4 + y * y))
     assert shear_yield_under_tension(y, y * math.sqrt(4 + y * y)) == pytest.approx(0, abs=1e-7)
     assert shear_yield_under_tension(y, 2 * steady) < tau  # a stretched layer yields sooner
+
+
+def test_a_2d_scene_declared_with_a_natural_metric_family_runs_as_its_left_tensor():
+    """The family is validated, the kernel integrates b: the same run, bit for bit."""
+    import sympy as sp
+
+    import natmetric as nm
+
+    xi, zeta = sp.symbols("xi zeta", real=True)
+    X, Z = (sp.Function(n)(xi, zeta, nm.time) for n in ("X", "Z"))
+    a, b = sp.symbols("alpha beta", real=True)
+    family = nm.NaturalMetricFamily(
+        matrix=sp.Matrix([[sp.exp(-a), b], [b, (1 + b**2) * sp.exp(a)]]), params=(a, b))
+
+    def heap(state, name):
+        return nm.Scene(
+            name=name, labels=(xi, zeta), map=(xi + X, zeta + Z), depends_on=(xi, zeta),
+            velocities={X: "U", Z: "W"}, body_force=(0, -sp.Symbol("g", real=True)),
+            plasticity=nm.Bingham(yield_="yield"), depth="h", width="w", state=state,
+            boundary=(nm.FieldValue("U", 0.0, at="bottom"), nm.FieldValue("W", 0.0, at="bottom"),
+                      nm.Symmetry(at="left"), nm.FreeSurface(at="top"),
+                      nm.FreeSurface(at="right")),
+            params={"h": nm.Param(0.7, "l0", "> 0"), "w": nm.Param(0.7, "l0", "> 0"),
+                    "g": nm.Param(0.5714, "S/l0", "> 0"), "yield": nm.Param(0.1, "S", "[0, 1)"),
+                    "kappa": nm.Param(400.0, "S", "> 0"),
+                    "t_end": nm.Param(1.0, "tau0", "> 0")})  # fmt: skip
+
+    with_family = nm.run(heap(family, "heap_family"), cells=4)
+    plain = nm.run(heap(nm.LeftTensor(), "heap_plain"), cells=4)
+    assert with_family.status == plain.status == "ok"
+    assert np.array_equal(with_family.x, plain.x, equal_nan=True)
+    assert np.array_equal(with_family.fields["bxz"], plain.fields["bxz"], equal_nan=True)

@@ -335,10 +335,10 @@ def derive_plane(scene: Scene, derive) -> DerivedPlane:
     checks: list[tuple[str, str]] = []
     point = derive(point_scene(replace(scene, state=LeftTensor())))
     if isinstance(scene.state, NaturalMetricFamily):
-        family = derive(point_scene(scene, isochoric=True))
+        family = derive(point_scene(scene, isochoric=True)).checks
+        own = set(derive(point_scene(replace(scene, state=LeftTensor()), isochoric=True)).checks)
         checks += [(f"natural-metric family on the isochoric tangent map: {w}", how)
-                   for w, how in family.checks
-                   if "famil" in w or "unused component" in w]  # fmt: skip
+                   for w, how in family if (w, how) not in own]  # fmt: skip
     if point.fields != FIELDS:
         raise PlaneDerivationError(f"scene {scene.name}: the point law's fields are {point.fields}")
     F_names = {"Fxx", "Fxz", "Fzx", "Fzz"}

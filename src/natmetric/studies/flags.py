@@ -149,10 +149,11 @@ def metres_arguments(parser: argparse.ArgumentParser, lengths: dict[str, tuple[s
     parser.set_defaults(metres=(lengths, body, params or {}))
 
 
-def metres_inputs(args: argparse.Namespace):
+def metres_inputs(args: argparse.Namespace, also: tuple[str, ...] = ()):
     """The body in metres of a fit's material (the flags of :func:`metres_arguments`),
     converted into the model's lengths, ``gravity`` and ``yield_`` on ``args``:
-    (material, density), or (None, None) in model units."""
+    (material, density), or (None, None) in model units.  ``also`` names further
+    options (``args`` attributes) a body in metres needs, listed with the missing ones."""
     if args.fit is None:  # (metres without a fit are refused as idle flags)
         return None, None
     from natmetric.studies.units import body_in_model_units, read_material
@@ -160,11 +161,12 @@ def metres_inputs(args: argparse.Namespace):
     lengths, body, params = args.metres
     metres = {f"{stem.replace('-', '_')}_m": param for param, (stem, _) in lengths.items()}
     missing = [f"--{d[:-2].replace('_', '-')}-m" for d in metres if getattr(args, d) is None]
+    missing += [f"--{a.replace('_', '-')}" for a in also if getattr(args, a) is None]
     if args.density is None:
         missing.insert(0, "--density")
     if missing:
         raise NatmetricInputError(f"a {body} in metres with --fit also needs "
-                                  f"{', '.join(missing)}", ("density", *metres))  # fmt: skip
+                                  f"{', '.join(missing)}", ("density", *metres, *also))  # fmt: skip
     material = read_material(args.fit).material
     given = {d: (param, getattr(args, d)) for d, param in metres.items()}
     for k, v in body_in_model_units(material, args.density, given).items():

@@ -226,10 +226,10 @@ PLANE_INFO = {
                                  "l0"),
     "middle_speed": ("largest speed of the middle third of the layer at the end", "l0/tau0"),
     "middle_speed_history": ("largest speed of the middle third of the layer", "l0/tau0"),
-    "wall_tension": ("normal stress difference (sigma_xx - sigma_zz)/S at the wall, the middle "
-                     "third's mean at the end", "S"),
-    "wall_yield": ("Eps/Y^2 at the wall, the middle third's mean at the end (1: at yield)",
-                   "1"),
+    "wall_tension": ("normal stress difference (sigma_xx - sigma_zz)/S at the wall (the first "
+                     "cell's points), the middle third's mean at the end", "S"),
+    "wall_yield": ("Eps/Y^2 at the wall (the first cell's points), the middle third's mean at "
+                   "the end (1: at yield)", "1"),
     "tension_yield_thickness": ("yield thickness of a layer carrying the wall's tension, "
                                 "s_Y(N)/(rho G_x)", "l0"),
 }  # fmt: skip
@@ -247,9 +247,10 @@ def shear_yield_stress(yield_: float) -> float:
 def shear_yield_under_tension(yield_: float, tension: float) -> float:
     """The shear stress sigma_xz/S at which paste carrying the normal stress difference
     ``tension`` = (sigma_xx - sigma_zz)/S = b_xx - b_zz yields, Eps = tr b - 2 = Y^2 with
-    det b = 1: sqrt(Y^2 + Y^4/4 - N^2/4).  Steady shear's own N = 2 s^2/sqrt(1 - s^2)
-    gives tau_Y (:func:`shear_yield_stress`); N = 0 the most, (Y/2) sqrt(4 + Y^2); a
-    stretched layer's larger N less: 0 at the extensional yield N = Y sqrt(4 + Y^2)."""
+    det b = 1: sqrt(Y^2 + Y^4/4 - N^2/4), which depends on |N| only.  Steady shear's own
+    N = 2 s^2/sqrt(1 - s^2) gives tau_Y (:func:`shear_yield_stress`); N = 0 the most,
+    (Y/2) sqrt(4 + Y^2); a stretched layer's larger |N| less, down to 0 at the extensional
+    yield |N| = Y sqrt(4 + Y^2), and 0 beyond it (the paste yields in extension alone)."""
     y2 = yield_ * yield_
     return math.sqrt(max(y2 + 0.25 * y2 * y2 - 0.25 * tension * tension, 0.0))
 
@@ -447,6 +448,28 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                     budget=traj.budget, cells=cells, dx=dx,
                     steps=traj.steps, wall_seconds=traj.wall_seconds,
                     unresolved=unresolved)  # fmt: skip
+
+
+#: the rows of material points next to the wall whose straight line gives the wall value:
+#: two grid cells (an odd-even pattern between rows averages out)
+WALL_ROWS = 4
+
+
+def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
+    """The field at z = 0 at each sample: the least-squares line through the means over xi
+    of its WALL_ROWS lowest rows of material points (all of them if fewer), at z = 0;
+    NaN where a sample is not reached."""
+    out = np.full(z.shape[0], np.nan)
+    rows = min(WALL_ROWS, z.shape[2])
+    for k in range(z.shape[0]):
+        zz = z[k, :, :rows].mean(axis=0)
+        ff = field[k, :, :rows].mean(axis=0)
+        if rows == 1:
+            out[k] = ff[0]
+        elif np.isfinite(zz).all() and np.isfinite(ff).all() and np.ptp(zz) > 0:
+            _, intercept = np.polyfit(zz, ff, 1)
+            out[k] = intercept
+    return out
 
 
 def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarray) -> str:

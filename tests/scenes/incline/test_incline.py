@@ -41,14 +41,14 @@ def test_the_middle_third_is_the_paste_that_started_there():
     assert (h, lo, hi) == pytest.approx((0.8, 0.0, 28.0))
 
 
-def test_the_wall_state_is_the_middle_thirds_line_through_its_lowest_rows_at_z_0():
+def test_the_wall_state_is_the_middle_thirds_first_cell():
     x = np.tile(np.linspace(0, 8, 9)[:, None], (1, 4))
     z = np.tile(np.array([0.1, 0.3, 0.5, 0.7])[None, :], (9, 1))
     bzz = np.ones_like(z)
-    bxx = 1.3 - z  # N = b_xx - b_zz = 0.3 - z: 0.3 at the wall
-    bxx[:3] = 5.0  # the tail's columns are not the middle third's
+    bxx = 1.4 - z  # N = b_xx - b_zz = 0.4 - z: 0.2 on average over the first cell's rows
+    bxx[:3] = bxx[6:] = 5.0  # the tail's and the front's columns are not the middle third's
     tension, at_yield = wall_state(x, z, (bxx, bzz, 0 * z), 0.5)
-    assert tension == pytest.approx(0.3) and at_yield == pytest.approx(0.3 / 0.25)
+    assert tension == pytest.approx(0.2) and at_yield == pytest.approx(0.2 / 0.25)
 
 
 def test_the_middle_thirds_spread_and_speed():
@@ -65,6 +65,8 @@ def test_a_layer_that_cannot_flow_or_would_run_away_is_refused(capsys):
         run_incline(yield_=0.5)
     with pytest.raises(NatmetricInputError, match="runs away"):
         run_incline(h=3.0)
+    with pytest.raises(NatmetricInputError, match="needs a yield stress"):
+        run_incline(yield_=0.0)  # H_f = 0: it never stops
     assert main(["incline", "--angle", "2"]) == 2
     assert "--angle" in capsys.readouterr().err
     assert main(["incline", "--reach", "-1"]) == 2
@@ -91,6 +93,7 @@ def test_a_layer_in_metres_of_a_fitted_material_runs_converted_at_the_edge(capsy
     g_x = 1500 * 9.80665 * l0 / 1000 * math.sin(0.7854)
     assert data["yield_thickness_m"] == pytest.approx(shear_yield_stress(0.2) / g_x * l0)
     assert data["thickness_m"] == pytest.approx(data["thickness"] * l0)
+    assert data["tension_yield_thickness_m"] == pytest.approx(data["tension_yield_thickness"] * l0)
     import xarray as xr
 
     with xr.open_dataset(out) as ds:

@@ -83,8 +83,11 @@ def test_a_layer_in_metres_on_a_slope_runs_converted_at_the_edge(capsys, tmp_pat
 def test_a_layer_in_metres_needs_its_angle_and_a_forcing_in_range(capsys, tmp_path):
     path = tmp_path / "fit.json"
     path.write_text(json.dumps({"parameters": {"S": 1000.0, "sigma_Y": 300.0, "eta_p": 10.0}}))
+    assert main(["layer2d", "--fit", str(path), "--thickness-m", "0.04"]) == 2
+    assert "also needs --density, --angle" in capsys.readouterr().err  # every one missing
     base = ["layer2d", "--fit", str(path), "--density", "1500", "--thickness-m", "0.04"]
-    assert main(base) == 2
-    assert "--angle" in capsys.readouterr().err
     assert main([*base, "--angle", "2"]) == 2
-    assert "angle" in capsys.readouterr().err
+    assert "(0, 1.5]" in capsys.readouterr().err
+    base[-1] = "0.1"  # 10 cm at 1.2 rad: rho g sin(theta) H = 1.37 S, beyond S
+    assert main([*base, "--angle", "1.2"]) == 2
+    assert "runs away" in capsys.readouterr().err

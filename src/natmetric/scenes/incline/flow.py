@@ -24,7 +24,11 @@ import numpy as np
 
 from natmetric.errors import NatmetricInputError
 from natmetric.params import check_number
-from natmetric.studies.plane import shear_yield_stress, shear_yield_under_tension, top_edge
+from natmetric.studies.plane import (
+    shear_yield_stress,
+    shear_yield_under_tension,
+    top_edge,
+)
 
 #: the part of the layer far from its ends: the paste of its middle third (by label)
 MIDDLE = (1 / 3, 2 / 3)
@@ -67,7 +71,9 @@ class InclineResult:
                         "yield_thickness_m": self.h_f * l0,
                         "thickness_m": finite_or_none(h * l0),
                         "tail_m": finite_or_none(tail * l0),
-                        "front_m": finite_or_none(front * l0)})  # fmt: skip
+                        "front_m": finite_or_none(front * l0),
+                        "tension_yield_thickness_m": finite_or_none(
+                            self.wall["tension_yield_thickness"] * l0)})  # fmt: skip
         return out
 
     def to_dataset(self, material=None, density: float | None = None):
@@ -85,8 +91,8 @@ def _middle_edge(x: np.ndarray, z: np.ndarray):
     started in the middle third of the layer's length (its label columns), so that a head
     running off down the slope, and the neck it pulls, do not move what is measured."""
     n = x.shape[0]
-    first = round(MIDDLE[0] * n)
-    cols = slice(first, max(round(MIDDLE[1] * n), first + 1))
+    first = round(MIDDLE[0] * n) if n >= 3 else 0  # (fewer columns: all of them)
+    cols = slice(first, round(MIDDLE[1] * n) if n >= 3 else n)
     inside = np.zeros(x.shape, dtype=bool)
     inside[cols] = True
     _, top = top_edge(x, z)
@@ -95,19 +101,17 @@ def _middle_edge(x: np.ndarray, z: np.ndarray):
 
 def wall_state(x: np.ndarray, z: np.ndarray, b: tuple, yield_: float) -> tuple[float, float]:
     """(the normal stress difference (sigma_xx - sigma_zz)/S = b_xx - b_zz, Eps/Y^2) at the
-    wall, each the mean over the material middle third of its line through the two
-    lowest rows of points at z = 0; ``b`` = (b_xx, b_zz, b_xz) [xi, zeta]."""
+    wall under the material middle third: the mean over its columns of the points of
+    the first grid cell (its PPC rows, which share one stress, natmetric.numerics.mpm),
+    not a line through higher rows, which near arrest are no longer yielding;
+    ``b`` = (b_xx, b_zz, b_xz) [xi, zeta], ``yield_`` = Y > 0."""
+    from natmetric.numerics.problem import PPC
+
     *_, inside = _middle_edge(x, z)
     cols = inside[:, 0]
-    bxx, bzz, _ = (f[cols] for f in b)
-    zz = z[cols]
-
-    def at_wall(f):
-        return f[:, 0] - zz[:, 0] * (f[:, 1] - f[:, 0]) / (zz[:, 1] - zz[:, 0])
-
-    tension = float(np.mean(at_wall(bxx - bzz)))
-    eps = float(np.mean(at_wall(bxx + bzz - 2.0)))
-    return tension, eps / (yield_ * yield_) if yield_ > 0 else math.inf
+    bxx, bzz = (f[cols, :PPC] for f in b[:2])
+    tension = float(np.mean(bxx - bzz))
+    return tension, float(np.mean(bxx + bzz - 2.0)) / (yield_ * yield_)
 
 
 def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
@@ -158,6 +162,10 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
     vals = sc.values({"h": h, "length": length, "gravity": gravity, "angle": angle,
                       "yield": yield_, "kappa": kappa, "slip": slip, "t_end": t_end})  # fmt: skip
     g_x = gravity * math.sin(angle)
+    if not yield_ > 0:
+        raise NatmetricInputError(
+            "the incline's layer needs a yield stress (sigma_Y/S > 0): without one it never "
+            "stops (its yield thickness H_f = tau_Y/(rho G_x) is 0)", ("yield",))
     tau = shear_yield_stress(yield_)
     if not tau < g_x * h < 1.0:
         raise NatmetricInputError(

@@ -9,21 +9,21 @@ ANGLE_RANGE = "(0, 1.5]"
 
 
 def cmd_layer2d(args: argparse.Namespace) -> int:
-    from natmetric.errors import NatmetricInputError
     from natmetric.scenes.layer2d.flow import incline_forcing, run_layer2d
     from natmetric.studies.flags import metres_inputs, print_summary
 
-    if args.fit is not None and args.angle is None:
-        raise NatmetricInputError("a layer in metres with --fit also needs --angle (the "
-                                  "slope's angle, rad)", ("angle",))  # fmt: skip
-    material, density = metres_inputs(args)
+    material, density = metres_inputs(args, also=("angle",))
     if material is not None:
+        from natmetric.errors import NatmetricInputError
         from natmetric.params import check_number
-        from natmetric.scenes.layer2d.params import PARAMS
 
         angle = check_number("angle", args.angle, ANGLE_RANGE, "rad")
         args.forcing = incline_forcing(args.gravity, angle, args.h)
-        PARAMS["forcing"].check("forcing", args.forcing)
+        if not args.forcing < 1.0:  # the model's shear stress cannot exceed about S
+            raise NatmetricInputError(
+                f"the layer in metres, with the fit's material, has the wall stress rho g "
+                f"sin(theta) H = {args.forcing:g} S: at S or more the flow runs away (set by "
+                "--density, --thickness-m and --angle)", ("density", "thickness_m", "angle"))
     result = run_layer2d(args.h, args.forcing, args.yield_, args.t_star, columns=args.columns,
                          cells=args.cells, kappa=args.kappa, t_end=args.t_end)  # fmt: skip
     return print_summary(result.summary(material, density), args.json)
