@@ -30,8 +30,8 @@ def add_commands(sub) -> None:
     from natmetric.scenes.incline.params import PARAMS
     from natmetric.studies.flags import metres_arguments, param_arguments
 
-    ic = sub.add_parser("incline", help="a finite layer on an incline thins until it stops at "
-                                        "its yield thickness")  # fmt: skip
+    ic = sub.add_parser("incline", help="a finite layer on an incline thins and stops: its "
+                                        "thickness against its yield thickness")  # fmt: skip
     param_arguments(ic, PARAMS, PARAMS)
     ic.add_argument("--cells", type=int, default=8,
                     help=f"grid cells across the thickness, in [{MIN_CELLS_2D}, {MAX_CELLS_2D}] "
