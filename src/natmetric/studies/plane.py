@@ -450,28 +450,6 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                     unresolved=unresolved)  # fmt: skip
 
 
-#: the rows of material points next to the wall whose straight line gives the wall value:
-#: two grid cells (an odd-even pattern between rows averages out)
-WALL_ROWS = 4
-
-
-def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
-    """The field at z = 0 at each sample: the least-squares line through the means over xi
-    of its WALL_ROWS lowest rows of material points (all of them if fewer), at z = 0;
-    NaN where a sample is not reached."""
-    out = np.full(z.shape[0], np.nan)
-    rows = min(WALL_ROWS, z.shape[2])
-    for k in range(z.shape[0]):
-        zz = z[k, :, :rows].mean(axis=0)
-        ff = field[k, :, :rows].mean(axis=0)
-        if rows == 1:
-            out[k] = ff[0]
-        elif np.isfinite(zz).all() and np.isfinite(ff).all() and np.ptp(zz) > 0:
-            _, intercept = np.polyfit(zz, ff, 1)
-            out[k] = intercept
-    return out
-
-
 def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarray) -> str:
     """Where the natural left tensor b of the samples ``fields`` (bxx, bzz, bxz [time, xi,
     zeta]; NaN where not reached) first stops being positive definite, or "": the state

@@ -17,8 +17,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from natmetric.studies.plane import wall_values
-
 
 @dataclass
 class LayerComparison:
@@ -61,6 +59,24 @@ def incline_forcing(gravity: float, angle: float, h: float) -> float:
     import math
 
     return gravity * math.sin(angle) * h
+
+
+#: the rows of material points next to the wall whose straight line gives the wall value:
+#: two grid cells (an odd-even pattern between rows averages out)
+WALL_ROWS = 4
+
+
+def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
+    """The field at z = 0 at each sample: the least-squares line through the means over xi
+    of its WALL_ROWS lowest rows of material points, at z = 0."""
+    out = np.full(z.shape[0], np.nan)
+    for k in range(z.shape[0]):
+        zz = z[k, :, :WALL_ROWS].mean(axis=0)
+        ff = field[k, :, :WALL_ROWS].mean(axis=0)
+        if np.isfinite(zz).all() and np.isfinite(ff).all():
+            _, intercept = np.polyfit(zz, ff, 1)
+            out[k] = intercept
+    return out
 
 
 def _yield_height(zeta: np.ndarray, eps: np.ndarray, yield_: float) -> float:
