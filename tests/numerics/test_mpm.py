@@ -1,11 +1,11 @@
-"""natmetric.numerics.mpm: the B-spline weights, their gradient and the wall's parabola."""
+"""natmetric.numerics.mpm: the B-spline weights, their gradient and the wall's condition."""
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from natmetric.numerics.mpm import _slopes, _wall_value, _weights
+from natmetric.numerics.mpm import _ghosts, _slopes, _wall_value, _weights
 
 offsets = st.floats(0.5, 1.4999)
 coefficients = st.floats(-3.0, 3.0)
@@ -36,24 +36,32 @@ def test_apics_affine_gradient_is_not_exact_for_a_parabola():
 
 
 @settings(deadline=None)
-@given(st.floats(0.0, 2.0), st.floats(-2.0, 2.0), st.floats(0.05, 1.0))
-def test_the_walls_value_puts_a_navier_parabola_on_its_condition(slip, c, dx):
-    # v = a + b z + c z^2 with a = slip * b (U - slip dU/dz = 0 at z = 0): the condition
-    # read on the parabola through the wall and the two rows above gives a back exactly
-    b = 1.0
-    a = slip * b
-    v1, v2 = a + b * dx + c * dx**2, a + 2 * b * dx + 4 * c * dx**2
+@given(st.floats(0.0, 2.0), st.floats(-2.0, 2.0), st.floats(-2.0, 2.0), st.floats(0.05, 1.0))
+def test_the_wall_holds_its_navier_condition_exactly_on_the_b_spline_field(slip, v1, v2, dx):
+    # the wall midway between the ghost row (-dx/2) and the first row (dx/2): the
+    # B-spline field at z = 0 reads only those two rows (weights 1/2, slopes -+1/dx), so
+    # with the ghosts the odd image about the wall's value, U - slip dU/dz = 0 holds at
+    # z = 0 exactly for any rows above
     cond = np.array([1.0, -slip, 0.0])
-    assert _wall_value(1, cond, v1, v2, dx, True) == pytest.approx(a, abs=1e-12)
-    assert _wall_value(2, cond, v1, v2, dx, True) == v1  # no normal gradient
+    wall = _wall_value(1, cond, v1, dx)
+    g1, g2 = _ghosts(1, wall, v1, v2)
+    wx = _weights(1.5)  # a point at z = 0: offset 1.5 cells from the ghost row at -3 dx/2
+    sx = _slopes(1.5)
+    field = (g2, g1, v1)
+    value = sum(w * f for w, f in zip(wx, field, strict=True))
+    slope = sum(s * f for s, f in zip(sx, field, strict=True)) / dx
+    assert value == pytest.approx(wall, abs=1e-12)
+    assert value - slip * slope == pytest.approx(0.0, abs=1e-9)
+    assert _wall_value(2, cond, v1, dx) == v1  # no normal gradient
+    assert _ghosts(2, wall, v1, v2) == (v1, v2)  # the even image
 
 
 @settings(deadline=None)
 @given(st.floats(0.0, 10.0), st.floats(0.05, 1.0))
-def test_a_film_one_row_thick_reads_its_wall_on_a_line_not_on_an_empty_row(slip, dx):
-    # a plug U = 1 whose second row is empty (its velocity 0, not the paste's): the line
-    # through the wall and the first row keeps the wall's value between 0 and the paste's
+def test_a_slipping_walls_value_lies_between_rest_and_the_first_rows(slip, dx):
+    # a plug U = 1 over the wall: the wall slips at slip/(slip + dx/2) of its speed, never
+    # beyond it (the second row, empty or not, does not enter)
     cond = np.array([1.0, -slip, 0.0])
-    wall = _wall_value(1, cond, 1.0, 0.0, dx, False)
+    wall = _wall_value(1, cond, 1.0, dx)
     assert 0.0 <= wall <= 1.0
-    assert wall == pytest.approx(slip / (slip + dx))  # U = slip (1 - U)/dx
+    assert wall == pytest.approx(slip / (slip + 0.5 * dx))  # U = 2 slip (1 - U)/dx

@@ -216,7 +216,7 @@ def _stencil(x, z, x_lo, inv):
     """The grid nodes around a particle at (x, z): the lower-left node's indices, the
     offsets from it (in cells) and the weights of the three nodes along each axis."""
     gx = (x - x_lo) * inv + GHOST
-    gz = z * inv + GHOST
+    gz = z * inv + GHOST - 0.5  # the rows at z = (j - GHOST + 1/2) dx: the wall between two
     bx = int(gx - 0.5)
     bz = int(gz - 0.5)
     fx = gx - bx
@@ -266,24 +266,33 @@ def p2g(P, G, dt):
 
 
 @njit(cache=True)
-def _wall_value(kind, cond, v1, v2, dx, parabola):
-    """The wall node's value under a f + c f' + e = 0 (``cond`` = a, c, e), f' the inward
-    derivative of the parabola through the wall and the two rows above it (v1, v2), as
-    the ghost row is; of the line through the wall and v1 where the second row holds no
-    paste (``parabola`` False: a film one row of points thick)."""
+def _wall_value(kind, cond, v1, dx):
+    """The wall's value under a f + c f' + e = 0 (``cond`` = a, c, e) with the first row
+    at dx/2 holding v1: the value and the inward slope 2 (v1 - f(0))/dx at z = 0 of the
+    B-spline field whose ghost row below is the odd image about the wall's value."""
     a, c, e = cond[0], cond[1], cond[2]
     if kind != 1:
         return v1
-    if parabola:
-        return -(0.5 * c * (4.0 * v1 - v2) / dx + e) / (a - 1.5 * c / dx)
-    return -(c * v1 / dx + e) / (a - c / dx)
+    return -(2.0 * c * v1 / dx + e) / (a - 2.0 * c / dx)
+
+
+@njit(cache=True, inline="always")
+def _ghosts(kind, wall, v1, v2):
+    """The two ghost rows below the wall, at -dx/2 and -3 dx/2, from the rows at dx/2 and
+    3 dx/2: the odd image about the wall's value under a value condition, so that the
+    B-spline field takes the wall's value and slope at z = 0 exactly (the weights there
+    are 1/2 on the first row and on the ghost row, none on the others), whatever the
+    rows above hold; the even image (no normal gradient) otherwise."""
+    if kind != 1:
+        return v1, v2
+    return 2.0 * wall - v1, 2.0 * wall - v2
 
 
 @njit(cache=True)
 def grid_update(G, dt, gx, gz):
-    """Grid velocities from momentum, the body force and the boundaries; returns the work
-    of the wall's reaction on the wall row (the energy the wall takes out)."""
-    gv, geom, conf, walls = G.velocity, G.geom, G.conf, G.walls
+    """Grid velocities from momentum, the body force and the boundaries; G.wall keeps the
+    wall's values."""
+    gv, geom, conf, walls, last = G.velocity, G.geom, G.conf, G.walls, G.wall
     g = G.nodes[0]
     dx = geom[0]
     nx, nz = g.shape[0], g.shape[1]
@@ -298,17 +307,16 @@ def grid_update(G, dt, gx, gz):
         if kind == 0:
             continue
         for i in range(nx):
-            wall = gv[i, GHOST, comp]  # the wall's value at the last step
-            for k in range(1, GHOST + 1):
+            for k in range(1, GHOST + 1):  # the row at -(k - 1/2) dx onto (k - 1/2) dx
                 if kind == 1:  # the image moves as 2 f_wall - f: odd about the wall value
-                    g[i, GHOST + k, comp] += (2.0 * wall * g[i, GHOST - k, 2]
-                                              - g[i, GHOST - k, comp])  # fmt: skip
+                    g[i, GHOST + k - 1, comp] += (2.0 * last[i, comp] * g[i, GHOST - k, 2]
+                                                  - g[i, GHOST - k, comp])  # fmt: skip
                 else:  # no normal gradient: the image moves as the paste does
-                    g[i, GHOST + k, comp] += g[i, GHOST - k, comp]
+                    g[i, GHOST + k - 1, comp] += g[i, GHOST - k, comp]
     if conf[2] != 0 or conf[3] != 0:
         for i in range(nx):
             for k in range(1, GHOST + 1):
-                g[i, GHOST + k, 2] += g[i, GHOST - k, 2]
+                g[i, GHOST + k - 1, 2] += g[i, GHOST - k, 2]
     for i in range(nx):
         for j in range(nz):
             m = g[i, j, 2]
@@ -324,27 +332,16 @@ def grid_update(G, dt, gx, gz):
             for k in range(1, GHOST + 1):
                 gv[GHOST - k, j, 0] = -gv[GHOST + k, j, 0]
                 gv[GHOST - k, j, 1] = gv[GHOST + k, j, 1]
-    lost = 0.0
     for i in range(nx):
         for comp in range(2):
             kind = conf[2 + comp]
             if kind == 0:
                 continue
-            free = gv[i, GHOST, comp]
-            v1, v2 = gv[i, GHOST + 1, comp], gv[i, GHOST + 2, comp]
-            parabola = g[i, GHOST + 2, 2] > 0.0
-            wall = _wall_value(kind, walls[comp], v1, v2, dx, parabola)
-            gv[i, GHOST, comp] = wall
-            # the ghost row a point next to the wall reads (one at z < -dx/2 is off the grid,
-            # so the row below it is never read)
-            if kind == 1 and parabola:  # the parabola through the wall and the two rows
-                gv[i, GHOST - 1, comp] = 3.0 * wall - 3.0 * v1 + v2
-            elif kind == 1:  # the line through the wall and the row above
-                gv[i, GHOST - 1, comp] = 2.0 * wall - v1
-            else:  # even: no normal gradient
-                gv[i, GHOST - 1, comp] = v1
-            lost += g[i, GHOST, 2] * (free - wall) * wall
-    return lost
+            v1, v2 = gv[i, GHOST, comp], gv[i, GHOST + 1, comp]
+            wall = _wall_value(kind, walls[comp], v1, dx)
+            last[i, comp] = wall
+            # the ghost rows a point next to the wall reads (one at z < -dx/2 is off the grid)
+            gv[i, GHOST - 1, comp], gv[i, GHOST - 2, comp] = _ghosts(kind, wall, v1, v2)
 
 
 @njit(cache=True)
@@ -434,22 +431,58 @@ def g2p(P, G, dt, pars, released, report):
             report[p] = J_OUT
 
 
+@njit(cache=True, inline="always")
+def _cell(x, z, x_lo, inv):
+    """The J-bar cell of a particle at (x, z): from one column (row) of nodes to the next."""
+    return int((x - x_lo) * inv) + GHOST, int(z * inv + 0.5) + GHOST
+
+
 @njit(cache=True)
 def jbar(P, G):
-    """J_p <- the volume-weighted mean J of the particles of its grid cell (F-bar)."""
+    """J_p <- the volume-weighted mean J of the particles of its grid cell (F-bar): the
+    cell between two columns and two rows of nodes (the rows at (j + 1/2) dx)."""
     xp, Jp, Vp, acc, geom = P.x, P.J, P.V, G.cells, G.geom
     acc[:] = 0.0
     inv = 1.0 / geom[0]
     x_lo = geom[1]
     for p in range(xp.shape[0]):
-        i = int((xp[p, 0] - x_lo) * inv) + GHOST
-        j = int(xp[p, 1] * inv) + GHOST
+        i, j = _cell(xp[p, 0], xp[p, 1], x_lo, inv)
         acc[i, j, 0] += Vp[p] * Jp[p]
         acc[i, j, 1] += Vp[p]
     for p in range(xp.shape[0]):
-        i = int((xp[p, 0] - x_lo) * inv) + GHOST
-        j = int(xp[p, 1] * inv) + GHOST
+        i, j = _cell(xp[p, 0], xp[p, 1], x_lo, inv)
         Jp[p] = acc[i, j, 0] / acc[i, j, 1]
+
+
+@njit(cache=True)
+def wall_power(P, G):
+    """The power the wall takes out of the paste: its shear stress times its own velocity,
+    sigma_xz U_wall, over its length, from the row of points within dx/2 of it (their area
+    over dx/2 is the length they cover, and their Kirchhoff stress over J the Cauchy
+    stress, so that V J sigma = V_0 tau); zero at a wall at rest without slip.  The
+    stress is that of the row at about dx/4 (first order in dx); a W condition does no
+    work (W = 0 at every wall the declarations allow)."""
+    xp, q, Vp = P.x, P.q, P.V
+    geom, conf, last = G.geom, G.conf, G.wall
+    if conf[2] != 1:
+        return 0.0
+    dx, x_lo = geom[0], geom[1]
+    periodic, nxper = conf[0], conf[1]
+    inv = 1.0 / dx
+    power = 0.0
+    for p in range(xp.shape[0]):
+        if xp[p, 1] >= 0.5 * dx:
+            continue
+        bx, _, _, _, wx, _ = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
+        u = 0.0
+        for di in range(3):
+            ii = bx + di
+            if periodic:
+                ii = (ii - GHOST) % nxper + GHOST
+            u += wx[di] * last[ii, 0]
+        sxz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])[1]
+        power += sxz * u * Vp[p] * 2.0 * inv
+    return power
 
 
 @njit(cache=True)
@@ -484,7 +517,7 @@ def advance_plane(P, G, R, t_stop, max_steps):
         gx, gz = body_force(pars)
         gx, gz = f * gx, f * gz
         p2g(P, G, dt)
-        budget[3] += grid_update(G, dt, gx, gz)
+        grid_update(G, dt, gx, gz)
         g2p(P, G, dt, pars, released, flags)
         jbar(P, G)
         work = 0.0
@@ -507,6 +540,7 @@ def advance_plane(P, G, R, t_stop, max_steps):
         budget[0] += dt * work
         budget[1] += plastic
         budget[2] += dt * bulk
+        budget[3] += dt * wall_power(P, G)
         for p in range(n):
             if flags[p] != 0:
                 report[0], report[1] = p, flags[p]

@@ -321,7 +321,8 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     parts = PlaneParticles(x=np.stack([X.ravel(), Z.ravel()], axis=1), v=np.zeros((n, 2)),
                            C=np.zeros((n, 4)), q=q, J=np.ones(n), F=F, m=V.copy(), V=V)
     grid = PlaneGrid(nodes=np.zeros((P2G_CHUNKS, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
-                     cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls)
+                     cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls,
+                     wall=np.zeros((ngx, 2)))
     return parts, grid, xi, zeta, dx, (sx, sz), (x_lo, x_hi)
 
 

@@ -6,9 +6,9 @@ registry's ``slope`` scene, Richtmyer's scheme) through the driver, and compares
 the paper's observables of Fig. E: alpha = -log b_zz at the wall while forced
 (the mean over T*/2 to 3T*/4), the largest residual alpha at t_end, and the
 height of the yield surface at 3T*/4 (where Eps first falls below Y^2 going up
-from the wall).  The 2-D layer's wall value is the straight line through the
-four lowest rows of material points (two grid cells), at z = 0; its uniformity
-in xi is the largest spread of alpha across the label columns.
+from the wall).  The 2-D layer's wall value is the quadratic through its third to
+eighth rows of material points, at z = 0 (WALL_ROWS); its uniformity in xi is the
+largest spread of alpha across the label columns.
 """
 
 from __future__ import annotations
@@ -61,21 +61,23 @@ def incline_forcing(gravity: float, angle: float, h: float) -> float:
     return gravity * math.sin(angle) * h
 
 
-#: the rows of material points next to the wall whose straight line gives the wall value:
-#: two grid cells (an odd-even pattern between rows averages out)
-WALL_ROWS = 4
+#: the rows of material points whose quadratic gives the wall value: the third to the
+#: eighth (grid cells 2 to 4).  The first cell's points sit between the wall's condition,
+#: imposed midway between their row of nodes and the ghost row, and the rest of the
+#: layer; their alpha carries the wall's first-order error (2-3 % low at 30-45 cells)
+#: and is left out.
+WALL_ROWS = slice(2, 8)
 
 
 def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
-    """The field at z = 0 at each sample: the least-squares line through the means over xi
-    of its WALL_ROWS lowest rows of material points, at z = 0."""
+    """The field at z = 0 at each sample: the least-squares quadratic through the means
+    over xi of its WALL_ROWS rows of material points, at z = 0."""
     out = np.full(z.shape[0], np.nan)
     for k in range(z.shape[0]):
-        zz = z[k, :, :WALL_ROWS].mean(axis=0)
-        ff = field[k, :, :WALL_ROWS].mean(axis=0)
+        zz = z[k, :, WALL_ROWS].mean(axis=0)
+        ff = field[k, :, WALL_ROWS].mean(axis=0)
         if np.isfinite(zz).all() and np.isfinite(ff).all():
-            _, intercept = np.polyfit(zz, ff, 1)
-            out[k] = intercept
+            out[k] = np.polyval(np.polyfit(zz, ff, 2), 0.0)
     return out
 
 
