@@ -105,12 +105,21 @@ def _stencil(x, z, x_lo, inv):
     """The grid nodes around a particle at (x, z): the lower-left node's indices, the
     offsets from it (in cells) and the weights of the three nodes along each axis."""
     gx = (x - x_lo) * inv + GHOST
-    gz = z * inv + GHOST - 0.5  # the rows at z = (j - GHOST + 1/2) dx: the wall between two
+    gz = z * inv + GHOST - 0.5  # rows at z = (j - GHOST + 1/2) dx: the wall midway between
     bx = int(gx - 0.5)
     bz = int(gz - 0.5)
     fx = gx - bx
     fz = gz - bz
     return bx, bz, fx, fz, _weights(fx), _weights(fz)
+
+
+@njit(cache=True, inline="always")
+def _column(ii, periodic, nxper):
+    """The grid column that node column ``ii`` stands for: itself, or its image within the
+    period when the scene is periodic in x."""
+    if periodic:
+        return (ii - GHOST) % nxper + GHOST
+    return ii
 
 
 @njit(cache=True, parallel=True)
@@ -139,9 +148,7 @@ def p2g(P, G, dt):
             a21 = k * sxz + m * Cp[p, 2]
             a22 = k * (szz + sv) + m * Cp[p, 3]
             for di in range(3):
-                ii = bx + di
-                if periodic:
-                    ii = (ii - GHOST) % nxper + GHOST
+                ii = _column(bx + di, periodic, nxper)
                 ox = (di - fx) * dx
                 for dj in range(3):
                     jj = bz + dj
@@ -270,9 +277,7 @@ def g2p(P, G, dt, pars, released, report):
         c11 = c12 = c21 = c22 = 0.0
         l11 = l12 = l21 = l22 = 0.0
         for di in range(3):
-            ii = bx + di
-            if periodic:
-                ii = (ii - GHOST) % nxper + GHOST
+            ii = _column(bx + di, periodic, nxper)
             ox = (di - fx) * dx
             for dj in range(3):
                 jj = bz + dj
@@ -365,9 +370,7 @@ def wall_power(P, G):
         bx, _, _, _, wx, _ = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
         u = 0.0
         for di in range(3):
-            ii = bx + di
-            if periodic:
-                ii = (ii - GHOST) % nxper + GHOST
+            ii = _column(bx + di, periodic, nxper)
             u += wx[di] * last[ii, 0]
         sxz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])[1]
         power += sxz * u * Vp[p] * 2.0 * inv
