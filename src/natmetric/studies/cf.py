@@ -29,10 +29,10 @@ from natmetric.studies.units import Material
 CONVENTIONS = "CF-1.10"
 #: a model scale -> its SI units, written so that UDUNITS-2 and pint both read them
 SI_UNITS = {"S": "Pa", "tau0": "s", "1/tau0": "1/s", "l0": "m", "l0/tau0": "m/s",
-            "S l0^2": "J/m", "l0^2": "m2"}  # fmt: skip
+            "S l0": "N/m", "S l0^2": "J/m", "l0^2": "m2"}  # fmt: skip
 #: the name suffix of an SI variable, by its units (``sigma`` -> ``sigma_Pa``)
-SUFFIX = {"Pa": "Pa", "s": "s", "1/s": "per_s", "m": "m", "m/s": "m_per_s", "J/m": "J_per_m",
-          "m2": "m2"}  # fmt: skip
+SUFFIX = {"Pa": "Pa", "s": "s", "1/s": "per_s", "m": "m", "m/s": "m_per_s", "N/m": "N_per_m",
+          "J/m": "J_per_m", "m2": "m2"}  # fmt: skip
 #: the fill value of a flag (int8) that a run could not give
 FLAG_FILL = np.int8(-1)
 
@@ -113,6 +113,7 @@ def si_factor(scale: str, material: Material, density: float | None = None) -> f
     l0 = material.l0(density) if density is not None else None
     factors = {"S": S, "tau0": tau0, "1/tau0": 1 / tau0, "l0": l0,
                "l0/tau0": None if l0 is None else l0 / tau0,
+               "S l0": None if l0 is None else S * l0,
                "S l0^2": None if l0 is None else S * l0 * l0,
                "l0^2": None if l0 is None else l0 * l0}  # fmt: skip
     return factors[scale]

@@ -232,6 +232,13 @@ PLANE_INFO = {
                    "the end (1: at yield)", "1"),
     "tension_yield_thickness": ("yield thickness of a layer carrying the wall's tension, "
                                 "s_Y(N)/(rho G_x)", "l0"),
+    "layer_tension": ("depth-integrated normal stress difference int (sigma_xx - sigma_zz) "
+                      "dz, the middle third's mean at the end", "S l0"),
+    "tension_gradient": ("slope along x of the depth-integrated normal stress difference "
+                         "over the middle third at the end", "S"),
+    "balance_thickness": ("thickness at which the middle third's wall yields under its "
+                          "tension, given the slopes of its surface and of its "
+                          "depth-integrated tension", "l0"),
 }  # fmt: skip
 
 

@@ -8,12 +8,13 @@ import pytest
 from natmetric.cli import main
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.incline.flow import (
+    arrest_balance,
     middle_motion,
     middle_thickness,
     run_incline,
     wall_state,
 )
-from natmetric.studies.plane import shear_yield_stress
+from natmetric.studies.plane import shear_yield_stress, shear_yield_under_tension
 
 
 def test_the_layer_elongates_and_thins_keeping_its_area():
@@ -26,6 +27,8 @@ def test_the_layer_elongates_and_thins_keeping_its_area():
     assert r.thickness[0] == pytest.approx(1.0, abs=1e-9)  # the top edge of the layer at rest
     assert s["middle_speed"] > 0 and s["thickness_spread"] >= 0  # still moving, at 15 tau0
     assert s["wall_tension"] > 0 and s["wall_yield"] > 0  # stretched: a streamwise tension
+    assert s["layer_tension"] > 0 and np.isfinite(s["tension_gradient"])
+    assert 0 < s["balance_thickness"] < 2 * s["yield_thickness"]
     ds = r.to_dataset()
     assert ds["thickness_history"].dims == ("time",) and float(ds["yield_thickness"]) > 0
     assert ds["middle_speed_history"].attrs["scale"] == "l0/tau0"
@@ -49,6 +52,31 @@ def test_the_wall_state_is_the_middle_thirds_first_cell():
     bxx[:3] = bxx[6:] = 5.0  # the tail's and the front's columns are not the middle third's
     tension, at_yield = wall_state(x, z, (bxx, bzz, 0 * z), 0.5)
     assert tension == pytest.approx(0.2) and at_yield == pytest.approx(0.2 / 0.25)
+
+
+def _hanging_layer(pull: float, rise: float):
+    """9 label columns 1 apart, 4 rows; the top edge 0.8 + rise x, and N = b_xx - b_zz =
+    0.1 + pull x through the depth: T = N h."""
+    x = np.tile(np.linspace(0, 8, 9)[:, None], (1, 4))
+    h = 0.8 + rise * x[:, :1]
+    z = h * np.array([0.125, 0.375, 0.625, 0.875])[None, :]
+    bzz = np.ones_like(z)
+    return x, z, (bzz + 0.1 + pull * x, bzz, 0 * z)
+
+
+def test_arrest_balance_of_a_layer_hanging_from_upslope_eq_force_balance():
+    g_x, g_z, y = 0.25, 0.25, 0.2
+    x, z, b = _hanging_layer(-0.01, 0.0)  # T = 0.8 (0.1 - 0.01 x): dT/dx = -0.008
+    out = arrest_balance(x, z, b, g_x, g_z, y)
+    assert out["tension_gradient"] == pytest.approx(-0.008)
+    assert out["layer_tension"] == pytest.approx(0.8 * (0.1 - 0.01 * 4))
+    held = shear_yield_under_tension(y, 0.1 - 0.01 * 4)  # the wall's N at the middle
+    assert out["balance_thickness"] == pytest.approx((held + 0.008) / g_x)  # thicker
+    x, z, b = _hanging_layer(0.0, 0.01)  # no gradient of T... but of the surface:
+    out = arrest_balance(x, z, b, g_x, g_z, y)  # T = 0.1 h rises with h, and h_x = 0.01
+    h = 0.8 + 0.04
+    expect = shear_yield_under_tension(y, 0.1) + g_z * h * 0.01 - 0.1 * 0.01
+    assert out["balance_thickness"] == pytest.approx(expect / g_x)
 
 
 def test_the_middle_thirds_spread_and_speed():
@@ -94,6 +122,7 @@ def test_a_layer_in_metres_of_a_fitted_material_runs_converted_at_the_edge(capsy
     assert data["yield_thickness_m"] == pytest.approx(shear_yield_stress(0.2) / g_x * l0)
     assert data["thickness_m"] == pytest.approx(data["thickness"] * l0)
     assert data["tension_yield_thickness_m"] == pytest.approx(data["tension_yield_thickness"] * l0)
+    assert data["balance_thickness_m"] == pytest.approx(data["balance_thickness"] * l0)
     import xarray as xr
 
     with xr.open_dataset(out) as ds:

@@ -13,6 +13,10 @@ it is there (the spread of that height), the layer's ends, how fast it still
 moves, there and anywhere, and the state at the wall under the middle third: a
 layer that has stretched carries a streamwise tension, which lowers the shear
 stress at which it yields (natmetric.studies.plane.shear_yield_under_tension).
+Lubrication theory leaves out the layer's longitudinal stresses; :func:`arrest_balance`
+puts them back in the middle third's balance of forces, and so gives the thickness at
+which its wall is at yield under its tension with the paste upslope and downslope
+pulling on it.
 """
 
 from __future__ import annotations
@@ -46,7 +50,8 @@ class InclineResult:
     motion: np.ndarray
     #: the middle third's mean at the wall at the end: the normal stress difference
     #: (sigma_xx - sigma_zz)/S and Eps/Y^2 (1: at yield), and the yield thickness of a
-    #: layer carrying that tension (:func:`natmetric.studies.plane.shear_yield_under_tension`)
+    #: layer carrying that tension (:func:`natmetric.studies.plane.shear_yield_under_tension`);
+    #: the middle third's balance of forces along the slope (:func:`arrest_balance`)
     wall: dict
 
     def summary(self, material=None, density: float | None = None) -> dict:
@@ -73,7 +78,9 @@ class InclineResult:
                         "tail_m": finite_or_none(tail * l0),
                         "front_m": finite_or_none(front * l0),
                         "tension_yield_thickness_m": finite_or_none(
-                            self.wall["tension_yield_thickness"] * l0)})  # fmt: skip
+                            self.wall["tension_yield_thickness"] * l0),
+                        "balance_thickness_m": finite_or_none(
+                            self.wall["balance_thickness"] * l0)})  # fmt: skip
         return out
 
     def to_dataset(self, material=None, density: float | None = None):
@@ -112,6 +119,37 @@ def wall_state(x: np.ndarray, z: np.ndarray, b: tuple, yield_: float) -> tuple[f
     bxx, bzz = (f[cols, :PPC] for f in b[:2])
     tension = float(np.mean(bxx - bzz))
     return tension, float(np.mean(bxx + bzz - 2.0)) / (yield_ * yield_)
+
+
+def arrest_balance(x: np.ndarray, z: np.ndarray, b: tuple, g_x: float, g_z: float,
+                   yield_: float) -> dict:
+    """The middle third's balance of forces along the slope: its depth-integrated normal
+    stress difference T = int (sigma_xx - sigma_zz) dz (S l0; each label column's mean of
+    b_xx - b_zz over its points times its thickness), the slope dT/dx of T over the
+    middle third (S: a least-squares line, like the surface's slope h_x), and the
+    thickness at which that balance puts the wall at yield under its tension N.
+
+    At rest the depth-integrated x-momentum is tau_w = rho G_x h - rho G_z h h_x + dT/dx,
+    with sigma_zz hydrostatic; lubrication theory keeps the first term alone, so that
+    the layer stops at H_f.  Here the wall yields at s_Y(N) (natmetric.studies.plane.
+    shear_yield_under_tension) and the layer at h = (s_Y(N) + rho G_z h h_x - dT/dx) /
+    (rho G_x): a layer hanging from paste upslope of it (dT/dx < 0) stops thicker than
+    H_f, one whose wall carries the tension of a stretch thinner.  ``b`` = (b_xx, b_zz,
+    b_xz) [xi, zeta]; ``g_x``, ``g_z`` the body force's components (S/l0)."""
+    *_, inside = _middle_edge(x, z)
+    cols = inside[:, 0]
+    if cols.sum() < 2:
+        nan = float("nan")
+        return {"layer_tension": nan, "tension_gradient": nan, "balance_thickness": nan}
+    xs, top = top_edge(x, z)
+    xs, top = xs[cols], top[cols]
+    tension = np.mean(b[0][cols] - b[1][cols], axis=1) * top
+    grad = float(np.polyfit(xs, tension, 1)[0])
+    h, slope = float(np.mean(top)), float(np.polyfit(xs, top, 1)[0])
+    wall, _ = wall_state(x, z, b, yield_)
+    held = shear_yield_under_tension(yield_, wall) + g_z * h * slope - grad
+    return {"layer_tension": float(np.mean(tension)), "tension_gradient": grad,
+            "balance_thickness": held / g_x}
 
 
 def middle_thickness(x: np.ndarray, z: np.ndarray) -> tuple[float, float, float]:
@@ -188,10 +226,11 @@ def run_incline(h: float = 1.0, length: float = 8.0, gravity: float = 0.5657,
             motion[j] = middle_motion(run.x[j], run.z[j], run.x[j - 1], run.z[j - 1],
                                       run.times[j] - run.times[j - 1])  # fmt: skip
     last = max(k - 1, 0)
-    tension, at_yield = wall_state(run.x[last], run.z[last],
-                                   tuple(run.fields[n][last] for n in ("bxx", "bzz", "bxz")),
-                                   yield_)  # fmt: skip
+    b = tuple(run.fields[n][last] for n in ("bxx", "bzz", "bxz"))
+    tension, at_yield = wall_state(run.x[last], run.z[last], b, yield_)
     wall = {"wall_tension": tension, "wall_yield": at_yield,
-            "tension_yield_thickness": shear_yield_under_tension(yield_, tension) / g_x}
+            "tension_yield_thickness": shear_yield_under_tension(yield_, tension) / g_x,
+            **arrest_balance(run.x[last], run.z[last], b, g_x,
+                             gravity * math.cos(angle), yield_)}  # fmt: skip
     return InclineResult(run=run, h_f=h_f, thickness=thick, ends=ends, motion=motion,
                          wall=wall)
