@@ -21,7 +21,7 @@ from natmetric.errors import NatmetricInputError
 
 #: the model units a result is measured in (section IV D): "1" for a pure number, else
 #: a combination of the stress S, the time tau0 = eta_p/S and the length l0 = S/(rho g)
-MODEL_UNITS = ("1", "S", "tau0", "1/tau0", "l0", "l0/tau0", "S l0^2", "l0^2")
+MODEL_UNITS = ("1", "S", "tau0", "1/tau0", "l0", "l0/tau0", "S l0", "S l0^2", "l0^2")
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|inf)"
 _RANGE = re.compile(

@@ -29,6 +29,19 @@ def test_the_layer_elongates_and_thins_keeping_its_area():
     assert s["wall_tension"] > 0 and s["wall_yield"] > 0  # stretched: a streamwise tension
     assert s["layer_tension"] > 0 and np.isfinite(s["tension_gradient"])
     assert 0 < s["balance_thickness"] < 2 * s["yield_thickness"]
+
+
+def test_the_balance_takes_the_slopes_normal_gravity_at_any_angle():
+    """At 30 degrees rho G_z = rho g cos(theta) pushes on the surface's slope, not
+    rho g sin(theta): the run's balance is arrest_balance's with those components."""
+    g, angle = 0.5, 0.5236
+    r = run_incline(t_end=5.0, cells=4, samples=3, gravity=g, angle=angle)
+    k = r.run.reached - 1
+    b = tuple(r.run.fields[n][k] for n in ("bxx", "bzz", "bxz"))
+    want = arrest_balance(r.run.x[k], r.run.z[k], b, g * np.sin(angle), g * np.cos(angle), 0.2)
+    assert r.summary()["balance_thickness"] == pytest.approx(want["balance_thickness"], rel=1e-12)
+    swapped = arrest_balance(r.run.x[k], r.run.z[k], b, g * np.sin(angle), g * np.sin(angle), 0.2)
+    assert swapped["balance_thickness"] != pytest.approx(want["balance_thickness"], rel=1e-6)
     ds = r.to_dataset()
     assert ds["thickness_history"].dims == ("time",) and float(ds["yield_thickness"]) > 0
     assert ds["middle_speed_history"].attrs["scale"] == "l0/tau0"
@@ -65,7 +78,7 @@ def _hanging_layer(pull: float, rise: float):
 
 
 def test_arrest_balance_of_a_layer_hanging_from_upslope_eq_force_balance():
-    g_x, g_z, y = 0.25, 0.25, 0.2
+    g_x, g_z, y = 0.25, 0.15, 0.2  # unequal: the weight and the surface's push apart
     x, z, b = _hanging_layer(-0.01, 0.0)  # T = 0.8 (0.1 - 0.01 x): dT/dx = -0.008
     out = arrest_balance(x, z, b, g_x, g_z, y)
     assert out["tension_gradient"] == pytest.approx(-0.008)

@@ -21,4 +21,22 @@ MUTATIONS = (
         "reason": "the thickness measured over the thick tail, not away from the ends",
         "tests": ("tests/scenes/incline/test_incline.py",),
     },
+    {
+        "key": "incline-balance-pull-sign",
+        "path": "src/natmetric/scenes/incline/flow.py",
+        "old": "+ g_z * h * slope - grad",
+        "new": "+ g_z * h * slope + grad",
+        "reason": "a layer hanging from the paste upslope of it (dT/dx < 0) balanced as if "
+                  "pushed: it would stop thinner than the wall can hold, not thicker",
+        "tests": ("tests/scenes/incline/test_incline.py",),
+    },
+    {
+        "key": "incline-balance-normal-gravity",
+        "path": "src/natmetric/scenes/incline/flow.py",
+        "old": "gravity * math.cos(angle), yield_)",
+        "new": "gravity * math.sin(angle), yield_)",
+        "reason": "the surface's push from the weight along the slope, not normal to it "
+                  "(the same at 45 degrees only)",
+        "tests": ("tests/scenes/incline/test_incline.py",),
+    },
 )
