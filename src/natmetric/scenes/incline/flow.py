@@ -136,13 +136,12 @@ def arrest_balance(x: np.ndarray, z: np.ndarray, b: tuple, g_x: float, g_z: floa
     (rho G_x): a layer hanging from paste upslope of it (dT/dx < 0) stops thicker than
     H_f, one whose wall carries the tension of a stretch thinner.  ``b`` = (b_xx, b_zz,
     b_xz) [xi, zeta]; ``g_x``, ``g_z`` the body force's components (S/l0)."""
-    *_, inside = _middle_edge(x, z)
+    _, _, top, inside = _middle_edge(x, z)
     cols = inside[:, 0]
     if cols.sum() < 2:
         nan = float("nan")
         return {"layer_tension": nan, "tension_gradient": nan, "balance_thickness": nan}
-    xs, top = top_edge(x, z)
-    xs, top = xs[cols], top[cols]
+    xs = x[cols, -1]  # the top points' x, as top_edge gives them
     tension = np.mean(b[0][cols] - b[1][cols], axis=1) * top
     grad = float(np.polyfit(xs, tension, 1)[0])
     h, slope = float(np.mean(top)), float(np.polyfit(xs, top, 1)[0])
