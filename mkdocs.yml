@@ -45,6 +45,7 @@ nav:
       - Reliability, bad input and faults: guide/reliability.md
       - Write your own scene: guide/scenes.md
       - Drying and cracks: guide/drying.md
+      - Deposits on an incline: guide/deposits.md
       - From the rheometer to a prediction: guide/rheometry.md
       - Other scenes: guide/other-scenes.md
       - Speed and accuracy: guide/accuracy.md

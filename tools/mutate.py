@@ -360,6 +360,14 @@ CORE = (
         "(r3): a declared 2-D kernel's K without its det b factor (right only on det b = 1)",
         ("tests/codegen/test_build.py",),
     ),
+    Mutation(
+        "plane-torn",
+        f"{SRC}/studies/plane.py",
+        "        if off.any():",
+        "        if False:",
+        "a 2-D run whose paste came apart into pieces reported ok",
+        ("tests/studies/test_plane_surface.py",),
+    ),
     # --- the 2-D flow curve, and the shallow-layer theory the 2-D scenes are compared with ---
     Mutation(
         "plane-flow-curve",

@@ -120,6 +120,12 @@ COMMANDS: dict[str, Command] = {
                      ("natmetric", "slump", "--t-end", "20", "--cells", "8", "--json",
                       "--figure", "{out}/fig_slump.png")),
     "layer2d": Command(("natmetric", "layer2d", "--json"), quick=()),
+    "deposit": Command(("natmetric", "deposit", "--dry-rate", "0.01", "--strength", "0.13",
+                        "--json", "--plot", "{out}/fig_deposit.png"), ("fig_deposit.png",),
+                       ("natmetric", "deposit", "--t-end", "40", "--samples", "4", "--cells",
+                        "4", "--plot", "{out}/fig_deposit.png")),
+    "deposit-table": Command(("natmetric", "deposit-table", "--out", "{out}/table.csv", "-q"),
+                             quick=()),
     "mutate": Command(("python", "tools/mutate.py"), quick=()),
 }
 #: the gallery: (title, figure file in docs/, the command that draws it), in page order
@@ -145,6 +151,8 @@ GALLERY: tuple[tuple[str, str, str], ...] = (
     ("A fit to data the model did not make", "fig_rheo_fit_hb.png", "fit-hb"),
     ("Convergence: error against cells and wall time", "fig_convergence.png", "convergence"),
     ("The slump to arrest against lubrication theory", "fig_slump.png", "slump"),
+    ("A deposit on an incline: its residual tension and crack normals", "fig_deposit.png",
+     "deposit"),
 )
 # fmt: on
 

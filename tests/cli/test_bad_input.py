@@ -66,6 +66,10 @@ REFUSED = {
     "19 slope save blank": ([*S, "--save", " "], "--save: an empty value"),
     "19 run save empty": (["run", "shear", "--t-end", "5", "--save", ""], "--save: an empty"),
     "19 paper out empty": (["paper", "--out", ""], "--out: an empty value"),
+    "deposit angle": (["deposit", "--angle", "2"], "angle"),
+    "deposit no yield": (["deposit", "--yield", "0"], "yield"),
+    "deposit save suffix": (["deposit", "--save", "d.csv"], ".nc"),
+    "deposit plot format": (["deposit", "--plot", "d.xyz"], "cannot write .xyz"),
 }
 
 

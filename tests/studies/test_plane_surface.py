@@ -7,8 +7,10 @@ import pytest
 from natmetric.studies.plane import (
     free_surface,
     not_definite,
+    pieces,
     shear_yield_stress,
     shear_yield_under_tension,
+    torn_apart,
 )
 
 
@@ -37,6 +39,46 @@ def test_a_face_folded_under_the_deposit_does_not_pull_the_surface_down():
     h = free_surface(x, z, bins, 0.25)
     inside = (bins + 0.125 > 0.1) & (bins + 0.125 < 2.5)
     assert h[inside] == pytest.approx(1.0)  # bridged over the folded face, not its 0.08
+
+
+def test_a_free_left_face_sheared_down_the_slope_gives_the_surface_over_it():
+    x, z = _slab()
+    x += 1.0  # columns 1.1, 1.5, ...
+    # the left side leans downslope: its wall point stays at 1.1, its top at 1.5
+    x[0, :] = [1.1, 1.5]
+    bins = np.arange(0.0, 5.0, 0.25)
+    without, with_left = free_surface(x, z, bins, 0.25), free_surface(x, z, bins, 0.25, left=True)
+    assert (without[:6] == 0).all()  # the top row alone starts at 1.5
+    # the face: its wall point's edge at 0.9 (0.25 high), its top corner at 1.5 (1.0)
+    assert with_left[3] == pytest.approx(0.25)
+    assert 0.25 < with_left[4] < with_left[5] < 1.0
+    assert (with_left >= without).all()  # the sides only raise the surface
+
+
+def test_paste_in_one_piece_is_not_torn_and_a_gap_of_a_cell_tears_it():
+    x, z = _slab(29)  # columns 0.1 apart, rows 0.5 apart: every cell of 0.5 holds points
+    assert pieces(x, z, 0.5).max() == 0
+    times = np.array([0.0, 1.0])
+    xs, zs = np.stack([x, x]), np.stack([z, z])
+    assert torn_apart(xs, zs, times, 0.5) == ""
+    xs[1][x > 1.5] += 1.2  # the right part moved off by more than two cells
+    piece = pieces(xs[1], zs[1], 0.5)
+    assert piece.max() == 1 and (piece[x > 1.5] == 1).all()  # the smaller piece is 1
+    said = torn_apart(xs, zs, times, 0.5)
+    assert "t = 1 tau0" in said and "2 pieces" in said and "48.28%" in said
+
+
+def test_a_run_whose_paste_tears_is_flagged_torn_not_ok():
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane
+
+    # the 45 degree block at twice its yield thickness, on 4 cells: its stretched layer
+    # parts from its head before t = 300 (on 8 cells at t = 350)
+    sc = declared("incline")
+    vals = sc.values({"h": 1.0, "length": 8.0, "gravity": 0.5657, "angle": 0.7854,
+                      "yield": 0.2, "kappa": 100.0, "slip": 0.0625, "t_end": 400.0})
+    r = run_plane(sc, vals, 400.0, cells=4, reach=(20.0, 0.6), samples=8, committed=True)
+    assert r.status == "torn" and "came apart" in r.unresolved
 
 
 def test_the_yield_stress_in_shear_is_slightly_below_sigma_y():

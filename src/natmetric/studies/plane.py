@@ -8,8 +8,9 @@ kernel (natmetric.numerics.mpm).  At each output time it keeps every particle's
 position and fields, and the free surface h(x, t): the top of the paste over
 bins of one grid cell, from the label rectangle's top row (the free surface).
 The result reports how the run ended (``ok``,
-``non-finite``, ``unresolved`` with when, where and why, or ``not-positive-definite``
-where b left the natural metrics at a sample), the largest strain
+``non-finite``, ``unresolved`` with when, where and why, ``not-positive-definite``
+where b left the natural metrics at a sample, or ``torn`` where the paste came apart
+at a sample: a neck thinner than a grid cell, :func:`torn_apart`), the largest strain
 reached, the area's drift, the largest |J - 1| and the energy budget, and gives
 the fields as an xarray Dataset on (time, xi, zeta).
 """
@@ -428,6 +429,7 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
              "max_speed")}  # fmt: skip
     surface = np.full((samples + 1, len(bins)), np.nan)
     kappa = vals["kappa"]
+    free_left = not (kernel.PERIODIC or kernel.SYMMETRY)  # the left side a free surface
 
     def look(k: int, P) -> None:
         keep["x"][k] = P.x[:, 0].reshape(nx, nz)
@@ -441,7 +443,7 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         diag["j_error"][k] = float(np.max(np.abs(P.J - 1.0)))
         diag["max_stretch"][k] = _stretch(P.F)
         diag["max_speed"][k] = float(np.sqrt((P.v**2).sum(axis=1).max()))
-        surface[k] = free_surface(keep["x"][k], keep["z"][k], bins, dx)
+        surface[k] = free_surface(keep["x"][k], keep["z"][k], bins, dx, left=free_left)
 
     setup = PlaneSetup(kernel=kernel, particles=parts, grid=grid, p=p_scene, times=times,
                        forcing=forcing)
@@ -465,6 +467,10 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     lost = not_definite(keep, times, xi, zeta)
     if lost:
         status, unresolved = "not-positive-definite", lost
+    elif status == STATUS[OK]:
+        tear = torn_apart(keep["x"], keep["z"], times, dx)
+        if tear:
+            status, unresolved = "torn", tear
     return PlaneRun(scene=scene, params=dict(vals), status=status, times=times,
                     xi=xi, zeta=zeta, x=keep["x"], z=keep["z"],
                     fields={n: keep[n] for n in ("bxx", "bzz", "bxz")}, surface=surface,
@@ -489,6 +495,45 @@ def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarr
     return (f"the natural left tensor b is not positive definite at t = {times[k]:.4g} "
             f"tau0, labels (xi, zeta) = ({xi[i]:.4g}, {zeta[j]:.4g}): the state left the "
             "natural metrics")  # fmt: skip
+
+
+def pieces(x: np.ndarray, z: np.ndarray, cell: float) -> np.ndarray:
+    """The piece of the paste each material point at (x, z) (any shape) belongs to, 0 for
+    the largest: the grid cells of width ``cell`` that hold a point, joined where they
+    touch (at a side or a corner); one piece while the points fill a connected set of
+    cells, more once a neck has thinned below a cell and the paste has come apart."""
+    from scipy import ndimage
+
+    px, pz = np.ravel(x), np.ravel(z)
+    i = np.floor((px - px.min()) / cell).astype(int)
+    j = np.floor((pz - pz.min()) / cell).astype(int)
+    occupied = np.zeros((i.max() + 1, j.max() + 1), dtype=bool)
+    occupied[i, j] = True
+    labels, _ = ndimage.label(occupied, structure=np.ones((3, 3), dtype=int))
+    piece = labels[i, j]
+    order = np.argsort(np.bincount(piece))[::-1]  # largest first
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return rank[piece].reshape(np.shape(x))
+
+
+def torn_apart(x: np.ndarray, z: np.ndarray, times: np.ndarray, cell: float) -> str:
+    """Where the paste of the samples x, z [time, xi, zeta] (NaN where not reached) first
+    came apart into pieces (:func:`pieces`), or "": a neck thinner than a grid cell,
+    which the material point method no longer holds together (its points stop sharing
+    cells and the pieces move apart), so that what follows is not the continuum's."""
+    for k in range(len(times)):
+        if not (np.isfinite(x[k]).all() and np.isfinite(z[k]).all()):
+            break
+        piece = pieces(x[k], z[k], cell)
+        off = piece > 0
+        if off.any():
+            xs = x[k][off]
+            return (f"the paste came apart at t = {times[k]:.4g} tau0 into {piece.max() + 1} "
+                    f"pieces, {off.mean():.2%} of its material points off the largest, "
+                    f"between x = {xs.min():.4g} and {xs.max():.4g}: a neck thinner than a "
+                    "grid cell (refine, or the flow stretches the paste apart)")  # fmt: skip
+    return ""
 
 
 def labels_of(xi: np.ndarray, zeta: np.ndarray, p: int) -> str:
@@ -525,20 +570,27 @@ def _bridged(h: np.ndarray, centres: np.ndarray) -> np.ndarray:
     return out
 
 
-def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
+def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float, *,
+                 left: bool = False) -> np.ndarray:  # fmt: skip
     """h at the centres of the bins (their left edges, ``width`` wide: one grid cell): the
     highest of the free-surface points in each bin, the top row's edges (:func:`top_edge`)
     and the right side's (xi = L, each point plus half its distance to its neighbour
-    inside), a bin without one interpolated between its neighbours; 0 beyond the ends.
-    The top row (without its corner on the right side) is bridged first and the right
-    side raises it only: a face folded under the deposit (the foot of a slumped block,
-    its corner) does not pull the surface down to itself."""
+    inside; with ``left``, the left side's xi = 0 too, where it is a free surface and
+    not a plane of symmetry or a periodic seam), a bin without one interpolated between
+    its neighbours; 0 beyond the ends.  The top row (without its corners on the free
+    sides) is bridged first and the sides raise it only: a face folded under the deposit
+    (the foot of a slumped block, its corner) does not pull the surface down to itself,
+    and the face of a tail sheared down the slope (the top running ahead of the paste at
+    the wall) gives the surface over it."""
     centres = bins + 0.5 * width
     if x.shape[0] == 1:  # one label column: its top alone
         h = _bridged(_highest(*top_edge(x, z), bins, width), centres)
-    else:
-        h = _bridged(_highest(*top_edge(x[:-1], z[:-1]), bins, width), centres)
-        rx = x[-1, :] + 0.5 * (x[-1, :] - x[-2, :])
-        rz = np.append(z[-1, :-1], top_edge(x[-1:], z[-1:])[1])  # the corner: its edge
-        h = _bridged(np.maximum(h, _highest(rx, rz, bins, width)), centres)
+        return np.where(np.isfinite(h), h, 0.0)
+    first = 1 if left else 0
+    h = _bridged(_highest(*top_edge(x[first:-1], z[first:-1]), bins, width), centres)
+    for side, inner in [(-1, -2)] + ([(0, 1)] if left else []):
+        sx = x[side, :] + 0.5 * (x[side, :] - x[inner, :])
+        sz = np.append(z[side, :-1], top_edge(x[[side]], z[[side]])[1])  # the corner: its edge
+        h = np.maximum(h, _highest(sx, sz, bins, width))
+    h = _bridged(h, centres)
     return np.where(np.isfinite(h), h, 0.0)

@@ -38,6 +38,8 @@ PUBLIC = {
     "dry": "natmetric.scenes.drying.flow:dry",
     "crack": "natmetric.scenes.drying.history:crack",
     "residual_memory": "natmetric.scenes.drying.history:residual_memory",
+    "release": "natmetric.scenes.drying.deposit:release",
+    "dry_deposit": "natmetric.scenes.drying.deposit:dry_deposit",
     "Experiment": "natmetric.scenes.drying.predict:Experiment",
     "predict": "natmetric.scenes.drying.predict:predict",
 }

@@ -16,13 +16,17 @@ from natmetric.studies.flags import Idle, declare
 LOG = logging.getLogger(__name__)
 
 
-def _drying_arguments(p: argparse.ArgumentParser, until: bool = True) -> None:
-    p.add_argument("--dry-rate", type=float, required=True, metavar="R",
-                   help="isotropic contraction rate R of the natural metric, 1/tau0, > 0 "
-                        "(required)")  # fmt: skip
-    p.add_argument("--strength", type=float, required=True, metavar="SC",
+def _drying_arguments(p: argparse.ArgumentParser, until: bool = True,
+                      required: bool = True) -> None:  # fmt: skip
+    """--dry-rate and --strength (both required, or with ``required`` False both optional:
+    then the drying happens only when both are given), and --dry-until with ``until``."""
+    need = "required" if required else "with the other, default: no drying"
+    p.add_argument("--dry-rate", type=float, required=required, metavar="R",
+                   help=f"isotropic contraction rate R of the natural metric, 1/tau0, > 0 "
+                        f"({need})")  # fmt: skip
+    p.add_argument("--strength", type=float, required=required, metavar="SC",
                    help="tensile strength sigma_c/S, > 0: cracks start where the largest "
-                        "in-plane tension reaches it (required)")  # fmt: skip
+                        f"in-plane tension reaches it ({need})")  # fmt: skip
     if until:
         p.add_argument("--dry-until", type=float, default=float("inf"), metavar="T",
                        help="the drying stops at T, tau0, > 0 (default: never)")  # fmt: skip
@@ -136,9 +140,130 @@ def cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_deposit(args: argparse.Namespace) -> int:
+    from natmetric.scenes.drying.deposit import dry_deposit, release
+    from natmetric.studies.dataset import check_distinct, check_output, to_netcdf
+    from natmetric.studies.flags import print_summary
+
+    check_distinct({"--plot": args.plot, "--save": args.save})
+    if args.plot:  # checked before anything runs
+        plot_target(args.plot)
+    if args.save:
+        check_output(args.save, (".nc",), "--save")
+    dep = release(args.h, args.length, args.gravity, args.angle, args.yield_,
+                  kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
+                  samples=args.samples, reach=args.reach)  # fmt: skip
+    cracks = None
+    summary = dep.summary()
+    if args.dry_rate is not None:
+        from natmetric.scenes.drying.flow import DryingCase
+
+        if dep.regime == "frozen":
+            cracks = dry_deposit(dep, DryingCase(dry_rate=args.dry_rate, strength=args.strength,
+                                                 yield_=args.yield_))  # fmt: skip
+            summary["cracks"] = cracks.summary()
+        else:
+            summary["cracks"] = None
+            LOG.warning("the deposit is %s, not frozen: it is not dried (run it longer, or "
+                        "resolve it)", dep.regime)  # fmt: skip
+    if args.plot:
+        from natmetric.scenes.drying.figures import deposit
+
+        save(deposit(dep, cracks), args.plot)
+    if args.save:
+        to_netcdf(dep.to_dataset(cracks), args.save)
+    code = print_summary(summary, args.json)
+    return code if code else (0 if dep.regime == "frozen" else 3)
+
+
+def cmd_deposit_table(args: argparse.Namespace) -> int:
+    from natmetric.scenes.drying.memory_table import read_table, run_table, table_cases
+    from natmetric.studies.executors import check_scheduler
+    from natmetric.studies.progress import progress_bar
+    from natmetric.studies.sweeps import check_fresh, checked_output, sweep_command
+
+    out = checked_output(Path(args.out))
+    check_fresh(out, args.resume, args.overwrite)
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
+    cases = table_cases(quick=args.quick, cells=args.cells, t_end=args.t_end)
+    done, code = sweep_command("deposit-table", out, lambda: run_table(
+        cases, out, jobs=args.jobs, resume=args.resume, overwrite=args.overwrite,
+        scheduler=args.scheduler, progress=None if args.quiet else progress_bar()))  # fmt: skip
+    if code is not None:
+        return code
+    from natmetric.scenes.drying.deposit import extensional_alpha
+
+    print(f"{'Y':>5} {'x':>4} {'regime':>8} {'deposit alpha':>14} {'/ stretch':>9} "
+          f"{'switch-off':>11} {'(*r)':>8} {'deposit/switch-off':>18}")  # fmt: skip
+    for r in read_table(out):
+        a = r["alpha_max_mean"]
+        shown = [f"{v:.4g}" if isinstance(v, float) else "-" for v in
+                 (a, a / extensional_alpha(r["yield"]) if a is not None else None,
+                  r["switch_off_alpha_max"], r["fit"], r["alpha_max_over_switch_off"])]
+        print(f"{r['yield']:>5g} {r['x']:>4g} {r['regime'] or r['status']:>8} {shown[0]:>14} "
+              f"{shown[1]:>9} {shown[2]:>11} {shown[3]:>8} {shown[4]:>18}")  # fmt: skip
+    print("deposit alpha: the mean along x of the largest over the depth; / stretch: over "
+          "2 asinh(Y/2), paste stretched to its yield")
+    return 1 if done.failed else 0
+
+
 def add_commands(sub) -> None:
-    """Add ``crack``, ``crack-map`` and ``predict`` to the command line's subparsers."""
+    """Add ``crack``, ``crack-map``, ``deposit`` and ``predict`` to the command line's
+    subparsers."""
+    from natmetric.scenes.drying.params import RELEASE
+    from natmetric.studies.flags import param_arguments
     from natmetric.studies.layer import case_arguments
+
+    dp = sub.add_parser("deposit", help="a block released on an incline flows and freezes: "
+                                        "its deposit along x, its memory and, with --dry-rate "
+                                        "and --strength, where it cracks")  # fmt: skip
+    dp.add_argument("--history", choices=("release",), default="release",
+                    help="how the deposit was made: release, a block let go on the incline "
+                         "(default release)")  # fmt: skip
+    param_arguments(dp, RELEASE, RELEASE)
+    dp.add_argument("--cells", type=int, default=8,
+                    help="grid cells across the block's thickness, in [4, 256] (default 8: "
+                         "4 runs 6 times faster, its deposit under 2 cells thick)")  # fmt: skip
+    dp.add_argument("--samples", type=int, default=60,
+                    help="output times, in [2, 100000] (default 60)")  # fmt: skip
+    dp.add_argument("--reach", type=float, default=30.0,
+                    help="how far (l0) the grid extends beyond the block's front, in (0, 1e4] "
+                         "(default 30)")  # fmt: skip
+    _drying_arguments(dp, until=False, required=False)
+    dp.add_argument("--json", action="store_true", help="print one JSON object")
+    dp.add_argument("--plot", metavar="FILE",
+                    help="draw the deposit coloured by its residual tension, with the crack "
+                         "normals, to FILE (default: none)")  # fmt: skip
+    dp.add_argument("--save", metavar="FILE.nc",
+                    help="write the deposit along x as a netCDF file (default: none)")
+    dp.set_defaults(func=cmd_deposit, flag_aliases={"yield": "yield_"})
+    declare(dp, Idle(("--dry-rate",), lambda a: a.strength is None,
+                     "without --strength: drying needs the tensile strength too"),
+            Idle(("--strength",), lambda a: a.dry_rate is None,
+                 "without --dry-rate: drying needs the contraction rate too"))  # fmt: skip
+
+    dt = sub.add_parser("deposit-table", help="the residual alpha of released deposits "
+                                              "against the switch-off's and the paper's (*r), "
+                                              "over sigma_Y/S and the forcing")  # fmt: skip
+    dt.add_argument("--out", required=True, help="output CSV (its store beside it; required)")
+    dt.add_argument("--cells", type=int, default=4,
+                    help="grid cells across each block's thickness, in [4, 256] (default 4)")
+    dt.add_argument("--t-end", type=float, default=4000.0,
+                    help="end of each run, tau0, > 0 (default 4000)")  # fmt: skip
+    dt.add_argument("--jobs", type=jobs_arg, default=None,
+                    help="processes, an integer >= 1 (default: all cores)")  # fmt: skip
+    dt.add_argument("--resume", action="store_true", help="keep the cases already in --out")
+    dt.add_argument("--overwrite", action="store_true",
+                    help="replace an earlier table in --out (once the first new case "
+                         "finishes)")  # fmt: skip
+    dt.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                    help="run on this Dask scheduler, tcp://HOST:PORT (default: local "
+                         "processes)")  # fmt: skip
+    dt.add_argument("--quick", action="store_true", help="a 2-case table for a first look")
+    dt.set_defaults(func=cmd_deposit_table)
+    declare(dt, Idle(("--jobs",), lambda a: a.scheduler is not None,
+                     "with --scheduler: the cluster has its own workers"))  # fmt: skip
 
     cr = sub.add_parser("crack", help="a history (slope, shake or rest), then drying until "
                                       "the layer cracks: the crack's orientation")  # fmt: skip

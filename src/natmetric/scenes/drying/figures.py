@@ -71,3 +71,65 @@ def onset(result, ax=None):
                  f"{result.regime}", fontsize=8)  # fmt: skip
     ax.legend(fontsize=7)
     return fig
+
+
+def deposit(dep, cracks=None, ax=None):
+    """A deposit along x: its shape coloured by the residual tension, the shallow-layer
+    theory's thickness dashed and, with ``cracks`` (natmetric.scenes.drying.deposit.
+    DepositCracks), each dried column's crack normal drawn above the surface (a
+    horizontal bar: normal x, cracks across the flow; a vertical one: normal y; a circle:
+    isotropic), the first crack starred; below it, the residual alpha (largest over the
+    depth and at the wall) against the uniform layer's after the switch-off.  ``dep`` is
+    a :class:`~natmetric.scenes.drying.deposit.Deposit`.  Returns the Figure."""
+    from matplotlib.collections import PolyCollection
+    from matplotlib.colors import Normalize
+
+    fig, axes = axes_for(ax, nrows=2, figsize=(7.6, 5.6))
+    top, low = axes
+    x, h = dep.x, np.nan_to_num(dep.thickness)
+    dx = float(x[1] - x[0])
+    inside = h > 0
+    tension = np.nan_to_num(dep.tension)
+    norm = Normalize(0.0, max(float(tension[inside].max()) if inside.any() else 1.0, 1e-12))
+    cmap = colormap("viridis")
+    boxes = [[(xi - dx / 2, 0), (xi - dx / 2, hi), (xi + dx / 2, hi), (xi + dx / 2, 0)]
+             for xi, hi in zip(x[inside], h[inside], strict=True)]  # fmt: skip
+    top.add_collection(PolyCollection(boxes, array=tension[inside], cmap=cmap, norm=norm,
+                                      edgecolors="none"))  # fmt: skip
+    top.plot(x, dep.theory, color="k", lw=0.9, ls="--", label="shallow-layer theory")
+    tail, front = dep.extent
+    t_tail, t_front = dep.comparison()["tail_theory"], dep.comparison()["front_theory"]
+    if np.isfinite(t_tail) and np.isfinite(t_front):  # room for the theory's deposit too
+        tail, front = min(tail, t_tail), max(front, t_front)
+    if cracks is not None and len(cracks.x):
+        lift = 0.12 * float(h.max())
+        for xc, r in zip(cracks.x, cracks.results, strict=True):
+            y = float(np.interp(xc, x, h)) + lift
+            n = r.crack_normal
+            if n == "isotropic":
+                top.plot(xc, y, "o", mfc="none", mec="tab:red", ms=4)
+            elif n in ("x", "y"):
+                dx_, dy_ = (0.4 * dx * 2, 0.0) if n == "x" else (0.0, 0.35 * lift)
+                top.plot([xc - dx_, xc + dx_], [y - dy_, y + dy_], color="tab:red", lw=1.2)
+        first = cracks.summary()["first_crack_x"]
+        if first is not None:
+            top.plot(first, float(np.interp(first, x, h)) + 2 * lift, "*", color="tab:red",
+                     ms=9, label="first crack")  # fmt: skip
+    pad = 0.05 * (front - tail) if np.isfinite(front - tail) else 1.0
+    top.set_xlim(tail - pad, front + pad)
+    top.set_ylim(0, 1.5 * max(float(h.max()), float(np.nanmax(dep.theory))))
+    top.set_ylabel(r"thickness $h$ [$l_0$]")
+    fig.colorbar(top.collections[0], ax=top, label="residual tension [S]")
+    top.legend(fontsize=7, loc="upper right")
+    top.set_title(f"release: {dep.regime}; crack normals (bar along x: cracks across the "
+                  "flow)" if cracks is not None else f"release: {dep.regime}", fontsize=8)
+    low.plot(x, dep.alpha_max, color=cmap(0.1), label=r"residual $\alpha$, largest in depth")
+    low.plot(x, dep.alpha_wall, color=cmap(0.6), label=r"residual $\alpha$ at the wall")
+    off = dep.switch_off.get("alpha_max")
+    if off is not None:
+        low.axhline(off, color="k", lw=0.8, ls=":", label="uniform layer, switch-off")
+    low.set_xlim(top.get_xlim())
+    low.set_xlabel(r"position along the incline $x$ [$l_0$]")
+    low.set_ylabel(r"$\alpha = -\log b_{zz}$ [1]")
+    low.legend(fontsize=7)
+    return fig

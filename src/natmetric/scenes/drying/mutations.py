@@ -77,4 +77,20 @@ MUTATIONS = (
         "reason": 'the crack onset put half-way between the samples around it, not where the tension reaches sigma_c',
         "tests": ('tests/scenes/drying/test_drying.py',),
     },
+    {
+        "key": 'deposit-wall-alpha',
+        "path": 'src/natmetric/scenes/drying/deposit.py',
+        "old": '    alpha_wall = np.where(wall, alpha[:, 0], np.nan)',
+        "new": '    alpha_wall = np.where(wall, alpha[:, -1], np.nan)',
+        "reason": "the deposit's residual alpha at the wall read at the top of the grid instead",
+        "tests": ('tests/scenes/drying/test_deposit.py',),
+    },
+    {
+        "key": 'deposit-embedding',
+        "path": 'src/natmetric/scenes/drying/deposit.py',
+        "old": '    out[0], out[1], out[2], out[4] = rows[:, 0], 1.0, rows[:, 1], rows[:, 2]',
+        "new": '    out[0], out[1], out[2], out[4] = rows[:, 0], 1.0, rows[:, 1], 0.0',
+        "reason": "the deposit dried without the shear it holds (b_xz dropped before rest)",
+        "tests": ('tests/scenes/drying/test_deposit.py',),
+    },
 )

@@ -1,0 +1,111 @@
+"""The memory of deposits against the paper's: a table over (sigma_Y/S, forcing).
+
+For each (sigma_Y/S, x = rho G_x H0/sigma_Y) of a grid, a block released on an
+incline (natmetric.scenes.drying.deposit.release, the deposit's memory shaped by
+how the plastic deformation varies along x as it spreads) beside the uniform
+layer of the same thickness and forcing stopped by switching gravity off (the
+paper's history: the slope column) and the paper's fit (*r) of the latter's
+residual alpha.  Each row gives the deposit's residual alpha (its mean and range
+along x of the largest over the depth, and its mean at the wall), the
+switch-off's, their ratio and (*r).  The cases run through the sweep machinery
+(natmetric.studies.sweeps): a store next to the CSV, ``resume``, local workers
+or a Dask cluster.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from natmetric.studies.store import case_key
+from natmetric.studies.sweeps import Study, checked_output, read_rows, run_study
+
+#: the grid: sigma_Y/S and x = rho G_x H0/sigma_Y; the block and slope of every case
+YIELDS = (0.03, 0.05, 0.08)
+XS = (1.2, 1.5, 2.0, 2.5)
+QUICK_YIELDS, QUICK_XS = (0.05,), (1.5, 2.5)
+BLOCK = {"h": 1.0, "length": 4.0, "angle": 0.3, "kappa": 400.0, "slip": 0.0625}
+
+INPUTS = ("yield", "x", "forcing", "h", "length", "angle", "gravity", "t_end", "cells")
+RESULTS = ("status", "regime", "front_creep", "runout_error", "profile_error",
+           "alpha_max_mean", "alpha_max_min", "alpha_max_max", "alpha_wall_mean",
+           "tension_mean", "switch_off_alpha_max", "fit", "fit_in_range",
+           "alpha_max_over_switch_off", "alpha_max_over_yield2")  # fmt: skip
+COLUMNS = (*INPUTS, *RESULTS, "message")
+KINDS = {"text": frozenset({"status", "regime", "message"}),
+         "bool": frozenset({"fit_in_range"}), "int": frozenset({"cells"})}  # fmt: skip
+UNITS = {"yield": "sigma_Y/S", "x": "rho G_x H0/sigma_Y", "forcing": "rho G_x H0/S",
+         "h": "l0", "length": "l0", "angle": "rad", "gravity": "S/l0", "t_end": "tau0",
+         "alpha_max_mean": "1 (the deposit's residual alpha, largest over the depth, mean "
+                           "along x)",
+         "switch_off_alpha_max": "1 (the uniform layer after the switch-off)",
+         "fit": "1 ((*r): (sigma_Y/S)^2 (0.75 x - 0.2))",
+         "tension_mean": "S"}  # fmt: skip
+
+
+def _values(job: dict) -> dict:
+    return {k: job[k] for k in INPUTS}
+
+
+def job_key(job: dict) -> str:
+    """A table case's exact identity in the store."""
+    return case_key({"scene": "deposit-table", **job})
+
+
+def table_row(job: dict) -> dict:
+    """The picklable task: a case's inputs -> its CSV row."""
+    from natmetric.scenes.drying.deposit import release
+
+    dep = release(job["h"], job["length"], job["gravity"], job["angle"], job["yield"],
+                  kappa=job["kappa"], slip=job["slip"], t_end=job["t_end"],
+                  cells=job["cells"], samples=job["samples"])  # fmt: skip
+    s = dep.summary()
+    mem, off, lub = s["memory"], s["switch_off"], s["lubrication"]
+    alpha = mem["alpha_max"] or {}
+    return {**_values(job), "status": s["status"], "regime": s["regime"],
+            "front_creep": s["front_creep"], "runout_error": lub["runout_error"],
+            "profile_error": lub["profile_error"], "alpha_max_mean": alpha.get("mean"),
+            "alpha_max_min": alpha.get("min"), "alpha_max_max": alpha.get("max"),
+            "alpha_wall_mean": (mem["alpha_wall"] or {}).get("mean"),
+            "tension_mean": (mem["tension"] or {}).get("mean"),
+            "switch_off_alpha_max": off["alpha_max"], "fit": off["fit"],
+            "fit_in_range": off.get("fit_in_range"),
+            "alpha_max_over_switch_off": mem.get("alpha_max_over_switch_off"),
+            "alpha_max_over_yield2": alpha["mean"] / job["yield"] ** 2 if alpha else None,
+            "message": None}  # fmt: skip
+
+
+def error_row(job: dict, message: str) -> dict:
+    return {**_values(job), **dict.fromkeys(RESULTS), "status": "error", "message": message}
+
+
+def table_cases(*, quick: bool = False, cells: int = 4, t_end: float = 4000.0,
+                yields=None, xs=None) -> list[dict]:  # fmt: skip
+    """The table's jobs: every (sigma_Y/S, x) of the grid, the block and slope of BLOCK,
+    rho g from the forcing, rho G_x H0 = x sigma_Y."""
+    jobs = []
+    for y in yields or (QUICK_YIELDS if quick else YIELDS):
+        for x in xs or (QUICK_XS if quick else XS):
+            forcing = round(x * y, 12)
+            gravity = forcing / (BLOCK["h"] * math.sin(BLOCK["angle"]))
+            jobs.append({"yield": y, "x": x, "forcing": forcing, **BLOCK, "gravity": gravity,
+                         "t_end": t_end, "cells": cells, "samples": 40})  # fmt: skip
+    return jobs
+
+
+def run_table(cases: list[dict], out: Path, **kw):
+    """Run the table's cases (:func:`table_cases`) into ``out`` (a CSV, its store beside
+    it); ``kw`` as :func:`natmetric.studies.sweeps.run_study` (jobs, resume, progress,
+    scheduler)."""
+    out = checked_output(Path(out))
+    study = Study(columns=COLUMNS, key=job_key, task=table_row, error_row=error_row,
+                  metadata={"scene": "deposit-table", "columns": UNITS,
+                            "table": "residual alpha of deposits against the switch-off and "
+                                     "(*r)"},
+                  preload=(__name__,))  # fmt: skip
+    return run_study(study, cases, out, **kw)
+
+
+def read_table(path: Path) -> list[dict]:
+    """The rows of a table's CSV, typed as they were written."""
+    return read_rows(Path(path), KINDS)

@@ -1,0 +1,168 @@
+"""natmetric.scenes.drying.deposit: a release on an incline, its deposit's fields along x
+against hand-made states, the shallow-layer theory and the switch-off, and its drying
+x by x."""
+
+import math
+
+import numpy as np
+import pytest
+
+from natmetric.errors import NatmetricInputError
+from natmetric.scenes.drying.deposit import (
+    Deposit,
+    along_x,
+    dry_deposit,
+    embedded,
+    extensional_alpha,
+    release,
+    switch_off,
+)
+from natmetric.scenes.drying.flow import DryingCase
+
+
+def _slab(a: float = 0.04, length: float = 4.0, h: float = 0.5, n: int = 32, rows: int = 8):
+    """Material points filling 0 <= x <= length, 0 <= z <= h in a stretched state (pure
+    extension along x: b_xx = e^2a, b_zz = e^-2a, alpha = 2a), each holding its area."""
+    xs = (np.arange(n) + 0.5) * length / n
+    zs = (np.arange(rows) + 0.5) * h / rows
+    x, z = np.meshgrid(xs, zs, indexing="ij")
+    b = (np.full(x.shape, math.exp(2 * a)), np.full(x.shape, math.exp(-2 * a)),
+         np.zeros(x.shape))  # fmt: skip
+    return x, z, b, length * h / x.size
+
+
+def test_a_uniformly_stretched_slab_gives_its_alpha_and_tension_at_every_x():
+    x, z, b, area = _slab()
+    edges = np.arange(-1.0, 5.5, 0.25)
+    f = along_x(x, z, b, edges, 0.125, area)
+    inside = (edges[:-1] >= 0.25) & (edges[1:] <= 3.75)  # each bin joined with its neighbours
+    assert f["alpha_wall"][inside] == pytest.approx(0.08)
+    assert f["alpha_max"][inside] == pytest.approx(0.08)
+    assert f["tension_wall"][inside] == pytest.approx(2 * math.sinh(0.08))
+    # at rest already (no shear): the in-plane tension along x is b_xx - b_zz
+    assert f["tension"][inside] == pytest.approx(2 * math.sinh(0.08))
+    assert f["area"][inside] == pytest.approx(0.5)  # the paste's area per bin, its thickness
+    assert np.isnan(f["alpha_wall"][edges[1:] < -0.3]).all()  # no paste: NaN
+    assert f["area"][edges[:-1] > 4.3] == pytest.approx(0)
+
+
+def test_the_largest_alpha_is_over_the_depth_and_the_wall_value_is_the_first_cell():
+    x, z, b, area = _slab()
+    bzz = b[1].copy()
+    bzz[z > 0.4] = math.exp(-0.2)  # the top rows more stretched
+    f = along_x(x, z, (1 / bzz, bzz, b[2]), np.arange(0.0, 4.25, 0.25), 0.125, area)
+    assert f["alpha_max"] == pytest.approx(0.2)
+    assert f["alpha_wall"] == pytest.approx(0.08)
+
+
+@pytest.mark.parametrize("y", [0.03, 0.3])
+def test_the_extensional_yield_alpha_is_where_a_stretch_reaches_yield(y):
+    a = extensional_alpha(y)
+    assert math.exp(a) + math.exp(-a) - 2 == pytest.approx(y * y)  # Eps = Y^2
+    assert 2 * math.sinh(a) == pytest.approx(y * math.sqrt(4 + y * y))  # its tension
+    assert a == pytest.approx(y, rel=y * y / 20)  # about Y, not Y^2
+
+
+def test_the_embedding_keeps_the_plane_state_and_leaves_y_untouched():
+    rows = np.array([[1.2, 1 / 1.2 + 0.01, 0.1], [1.0, 1.0, 0.0]])
+    b = embedded(rows)
+    assert b[1] == pytest.approx(1.0) and b[3] == pytest.approx(0) and b[5] == pytest.approx(0)
+    det3 = b[0] * b[1] * b[2] - b[4] ** 2 * b[1]
+    assert det3 == pytest.approx(rows[:, 0] * rows[:, 1] - rows[:, 2] ** 2)
+
+
+def test_the_switch_off_column_keeps_its_residual_alpha_as_the_paper_reports_it():
+    out = switch_off(2.0, 0.36, 0.3)  # rho G_x H / sigma_Y = 1.2, inside (*r)'s range
+    assert out["status"] == "ok" and out["fit_in_range"]
+    assert out["fit"] == pytest.approx(0.09 * (0.75 * 1.2 - 0.2))
+    # Fig. A2: the computed residual alpha scatters about (*r) by a few hundredths of Y^2
+    assert abs(out["alpha_max"] - out["fit"]) < 0.25 * 0.09
+    assert out["tension_wall"] == pytest.approx(2 * math.sinh(out["alpha_wall"]))
+
+
+@pytest.fixture(scope="module")
+def early():
+    """The default slow, shallow release to t = 400, on 4 cells (about 15 s)."""
+    return release(t_end=400.0, samples=8, cells=4)
+
+
+def test_the_release_runs_out_as_the_shallow_layer_theory_says_early_on(early):
+    cmp = early.comparison()
+    assert early.run.status == "ok"
+    assert abs(cmp["runout_error"]) < 0.03  # the front: 14.88 against 14.84 at t = 500
+    assert abs(cmp["height_error"]) < 0.15
+    assert early.theory_status == "ok"
+    summary = early.summary()
+    assert summary["lubrication"]["front"] == pytest.approx(cmp["front"])
+    assert summary["run"]["area_drift"] < 1e-3
+
+
+def test_a_release_still_moving_is_not_a_deposit_and_is_not_dried(early):
+    assert early.regime == "moving" and early.summary()["front_creep"] > 0.01
+    with pytest.raises(NatmetricInputError, match="not frozen"):
+        dry_deposit(early, DryingCase(dry_rate=0.01, strength=0.2, yield_=0.05))
+
+
+def test_the_release_refuses_a_block_without_yield_stress_or_one_that_runs_away():
+    with pytest.raises(NatmetricInputError, match="yield"):
+        release(yield_=0.0, t_end=1.0, cells=4)
+    with pytest.raises(NatmetricInputError, match="runs away"):
+        release(gravity=6.0, angle=1.2, t_end=1.0, cells=4)
+
+
+def _deposit_of(a: float) -> Deposit:
+    """A frozen deposit made by hand: the stretched slab of :func:`_slab`."""
+    x, z, b, area = _slab(a)
+    edges = np.arange(-1.0, 5.5, 0.25)
+    f = along_x(x, z, b, edges, 0.125, area)
+    centres = edges[:-1] + 0.125
+    thick = np.where(f["area"] > 0, f["area"], np.nan)
+    return Deposit(run=None, h0=0.5, length=4.0, yield_=0.05, g_x=0.1, x=centres,
+                   thickness=thick, alpha_wall=f["alpha_wall"], alpha_max=f["alpha_max"],
+                   tension_wall=f["tension_wall"], tension=f["tension"], theory=thick,
+                   theory_status="ok", fronts=np.array([4.0]), switch_off={},
+                   regime="frozen", columns={n: f[n] for n in ("rows", "count", "z")})
+
+
+def test_a_deposit_stretched_along_x_cracks_across_the_flow_and_one_at_rest_isotropically():
+    # the strength below the extensional yield Y sqrt(4 + Y^2) = 0.1, which caps the
+    # drying's tension, and above the stretch's own 2 sinh(0.02) = 0.04
+    drying = DryingCase(dry_rate=0.01, strength=0.07, yield_=0.05)
+    stretched = dry_deposit(_deposit_of(0.01), drying)
+    assert stretched.summary()["crack_normals"] == {"x": 1.0}
+    assert stretched.summary()["first_crack_normal"] == "x"
+    assert len(stretched.x) == 18  # every bin of paste and its two neighbours (SPAN)
+    rest = dry_deposit(_deposit_of(0.0), drying, columns=5)
+    assert rest.summary()["crack_normals"] == {"isotropic": 1.0}
+    assert len(rest.x) <= 5  # every k-th column when there are more
+    rows = stretched.rows()
+    assert rows[0]["sigma_xx_onset"] == pytest.approx(0.07)  # the strength reached
+
+
+def test_the_table_runs_each_case_through_the_sweep_store_and_resumes(tmp_path):
+    from natmetric.scenes.drying.memory_table import read_table, run_table, table_cases
+
+    cases = table_cases(quick=True, t_end=20.0, xs=(1.5,))
+    (case,) = cases
+    assert case["forcing"] == pytest.approx(1.5 * 0.05)
+    assert case["gravity"] * math.sin(case["angle"]) * case["h"] == pytest.approx(0.075)
+    out = tmp_path / "table.csv"
+    first = run_table(cases, out, jobs=1)
+    assert (first.written, first.failed) == (1, 0)
+    (row,) = read_table(out)
+    assert row["regime"] == "moving" and row["status"] == "ok"  # 20 tau0: still flowing
+    assert row["fit"] == pytest.approx(0.0025 * (0.75 * 1.5 - 0.2))
+    assert row["alpha_max_over_switch_off"] == pytest.approx(
+        row["alpha_max_mean"] / row["switch_off_alpha_max"])
+    again = run_table(cases, out, jobs=1, resume=True)
+    assert (again.written, again.already) == (0, 1)  # nothing run twice
+
+
+def test_the_command_and_the_function_release_the_same_block_by_default():
+    import inspect
+
+    from natmetric.scenes.drying.params import RELEASE
+
+    defaults = {n: p.default for n, p in inspect.signature(release).parameters.items()}
+    for name, param in RELEASE.items():
+        assert defaults["yield_" if name == "yield" else name] == param.default, name
