@@ -55,13 +55,18 @@ def test_a_free_left_face_sheared_down_the_slope_gives_the_surface_over_it():
     assert (with_left >= without).all()  # the sides only raise the surface
 
 
-def test_paste_in_one_piece_is_not_torn_and_a_gap_of_a_cell_tears_it():
+def test_paste_in_one_piece_is_not_torn_and_a_gap_of_three_cells_tears_it():
     x, z = _slab(29)  # columns 0.1 apart, rows 0.5 apart: every cell of 0.5 holds points
     assert pieces(x, z, 0.5).max() == 0
     times = np.array([0.0, 1.0])
     xs, zs = np.stack([x, x]), np.stack([z, z])
     assert torn_apart(xs, zs, times, 0.5) == ""
-    xs[1][x > 1.5] += 1.2  # the right part moved off by more than two cells
+    stretched = xs[1].copy()
+    stretched[x > 1.5] += 0.9  # a gap of two cells: the points still share grid nodes
+    assert pieces(stretched, zs[1], 0.5).max() == 0
+    spaced = np.tile(np.arange(20)[:, None] * 0.6, (1, 2))  # 1.2 cells apart: whole
+    assert pieces(spaced, z[:20], 0.5).max() == 0
+    xs[1][x > 1.5] += 2.0  # the right part moved off by four cells
     piece = pieces(xs[1], zs[1], 0.5)
     assert piece.max() == 1 and (piece[x > 1.5] == 1).all()  # the smaller piece is 1
     said = torn_apart(xs, zs, times, 0.5)
@@ -72,12 +77,12 @@ def test_a_run_whose_paste_tears_is_flagged_torn_not_ok():
     from natmetric.declaration.registry import declared
     from natmetric.studies.plane import run_plane
 
-    # the 45 degree block at twice its yield thickness, on 4 cells: its stretched layer
-    # parts from its head before t = 300 (on 8 cells at t = 350)
+    # the 45 degree block at twice its yield thickness, on 4 cells: its head parts from
+    # the stretched layer behind it at t = 550 (on 8 cells at t = 380)
     sc = declared("incline")
     vals = sc.values({"h": 1.0, "length": 8.0, "gravity": 0.5657, "angle": 0.7854,
-                      "yield": 0.2, "kappa": 100.0, "slip": 0.0625, "t_end": 400.0})
-    r = run_plane(sc, vals, 400.0, cells=4, reach=(20.0, 0.6), samples=8, committed=True)
+                      "yield": 0.2, "kappa": 100.0, "slip": 0.0625, "t_end": 600.0})
+    r = run_plane(sc, vals, 600.0, cells=4, reach=(20.0, 0.6), samples=24, committed=True)
     assert r.status == "torn" and "came apart" in r.unresolved
 
 

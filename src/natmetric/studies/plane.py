@@ -10,7 +10,7 @@ bins of one grid cell, from the label rectangle's top row (the free surface).
 The result reports how the run ended (``ok``,
 ``non-finite``, ``unresolved`` with when, where and why, ``not-positive-definite``
 where b left the natural metrics at a sample, or ``torn`` where the paste came apart
-at a sample: a neck thinner than a grid cell, :func:`torn_apart`), the largest strain
+at a sample: a gap the grid does not bridge, :func:`torn_apart`), the largest strain
 reached, the area's drift, the largest |J - 1| and the energy budget, and gives
 the fields as an xarray Dataset on (time, xi, zeta).
 """
@@ -499,17 +499,21 @@ def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarr
 
 def pieces(x: np.ndarray, z: np.ndarray, cell: float) -> np.ndarray:
     """The piece of the paste each material point at (x, z) (any shape) belongs to, 0 for
-    the largest: the grid cells of width ``cell`` that hold a point, joined where they
-    touch (at a side or a corner); one piece while the points fill a connected set of
-    cells, more once a neck has thinned below a cell and the paste has come apart."""
+    the largest: the grid cells of width ``cell`` that hold a point, joined where they lie
+    within two cells of each other (the cells around each, dilated by one, touching at a
+    side or a corner), so that paste stretched until some cells hold no point, whose
+    points still share grid nodes through their quadratic B-splines, stays one piece;
+    more than one once a gap of three cells or more has opened, across which the pieces
+    share no node and move apart."""
     from scipy import ndimage
 
     px, pz = np.ravel(x), np.ravel(z)
-    i = np.floor((px - px.min()) / cell).astype(int)
-    j = np.floor((pz - pz.min()) / cell).astype(int)
-    occupied = np.zeros((i.max() + 1, j.max() + 1), dtype=bool)
+    i = np.floor((px - px.min()) / cell).astype(int) + 1  # a margin for the dilation
+    j = np.floor((pz - pz.min()) / cell).astype(int) + 1
+    occupied = np.zeros((i.max() + 2, j.max() + 2), dtype=bool)
     occupied[i, j] = True
-    labels, _ = ndimage.label(occupied, structure=np.ones((3, 3), dtype=int))
+    near = ndimage.binary_dilation(occupied, structure=np.ones((3, 3), dtype=bool))
+    labels, _ = ndimage.label(near, structure=np.ones((3, 3), dtype=int))
     piece = labels[i, j]
     order = np.argsort(np.bincount(piece))[::-1]  # largest first
     rank = np.empty_like(order)
@@ -519,9 +523,9 @@ def pieces(x: np.ndarray, z: np.ndarray, cell: float) -> np.ndarray:
 
 def torn_apart(x: np.ndarray, z: np.ndarray, times: np.ndarray, cell: float) -> str:
     """Where the paste of the samples x, z [time, xi, zeta] (NaN where not reached) first
-    came apart into pieces (:func:`pieces`), or "": a neck thinner than a grid cell,
-    which the material point method no longer holds together (its points stop sharing
-    cells and the pieces move apart), so that what follows is not the continuum's."""
+    came apart into pieces (:func:`pieces`), or "": a neck stretched thinner than the grid
+    resolves, which the material point method no longer holds together (the pieces share
+    no grid node and move apart), so that what follows is not the continuum's."""
     for k in range(len(times)):
         if not (np.isfinite(x[k]).all() and np.isfinite(z[k]).all()):
             break
@@ -531,8 +535,9 @@ def torn_apart(x: np.ndarray, z: np.ndarray, times: np.ndarray, cell: float) -> 
             xs = x[k][off]
             return (f"the paste came apart at t = {times[k]:.4g} tau0 into {piece.max() + 1} "
                     f"pieces, {off.mean():.2%} of its material points off the largest, "
-                    f"between x = {xs.min():.4g} and {xs.max():.4g}: a neck thinner than a "
-                    "grid cell (refine, or the flow stretches the paste apart)")  # fmt: skip
+                    f"between x = {xs.min():.4g} and {xs.max():.4g}: a gap of three grid cells "
+                    "or more, across which the pieces share no grid node (refine, or the "
+                    "flow stretches the paste apart)")  # fmt: skip
     return ""
 
 

@@ -10,6 +10,8 @@ import pytest
 from natmetric.errors import NatmetricInputError
 from natmetric.scenes.drying.deposit import (
     Deposit,
+    DepositCracks,
+    _creep,
     along_x,
     dry_deposit,
     embedded,
@@ -83,13 +85,13 @@ def test_the_switch_off_column_keeps_its_residual_alpha_as_the_paper_reports_it(
 @pytest.fixture(scope="module")
 def early():
     """The default slow, shallow release to t = 400, on 4 cells (about 15 s)."""
-    return release(t_end=400.0, samples=8, cells=4)
+    return release(t_end=400.0, samples=20, cells=4)
 
 
 def test_the_release_runs_out_as_the_shallow_layer_theory_says_early_on(early):
     cmp = early.comparison()
     assert early.run.status == "ok"
-    assert abs(cmp["runout_error"]) < 0.03  # the front: 14.88 against 14.84 at t = 500
+    assert abs(cmp["runout_error"]) < 0.03  # the front: 14.88 against 14.84 at t = 500 (4 cells)
     assert abs(cmp["height_error"]) < 0.15
     assert early.theory_status == "ok"
     summary = early.summary()
@@ -166,3 +168,20 @@ def test_the_command_and_the_function_release_the_same_block_by_default():
     defaults = {n: p.default for n, p in inspect.signature(release).parameters.items()}
     for name, param in RELEASE.items():
         assert defaults["yield_" if name == "yield" else name] == param.default, name
+
+
+def test_the_front_creep_is_over_the_last_tenth_of_the_run_and_unknown_with_few_samples():
+    times = np.linspace(0.0, 100.0, 11)
+    fronts = 10.0 + np.array([0, 5, 7, 8, 8.5, 8.8, 9.0, 9.1, 9.15, 9.18, 9.2])
+    assert _creep(fronts, times, 10.0) == pytest.approx(0.02 / 9.2)  # 90 to 100 tau0
+    assert math.isnan(_creep(fronts[:2], times[:2], 10.0))  # two samples: not known
+    # no sample in the last tenth before the last one: not known (four samples, evenly)
+    assert math.isnan(_creep(fronts[:4], times[:4], 10.0))
+    late = np.array([0.0, 1.0, 2.0, 2.1])  # one at 2.0 >= 0.9 * 2.1
+    assert _creep(fronts[:4], late, 10.0) == pytest.approx(1 / 8)
+
+
+def test_a_deposit_with_no_column_two_rows_thick_dries_nowhere_and_says_so():
+    empty = DepositCracks(x=np.zeros(0), results=[])
+    assert empty.summary() == {"columns": 0, "crack_normals": {}, "first_crack_x": None,
+                               "first_crack_normal": None, "first_t_onset": None}

@@ -150,17 +150,19 @@ def cmd_deposit(args: argparse.Namespace) -> int:
         plot_target(args.plot)
     if args.save:
         check_output(args.save, (".nc",), "--save")
+    drying = None
+    if args.dry_rate is not None:  # checked before anything runs
+        from natmetric.scenes.drying.flow import DryingCase
+
+        drying = DryingCase(dry_rate=args.dry_rate, strength=args.strength, yield_=args.yield_)
     dep = release(args.h, args.length, args.gravity, args.angle, args.yield_,
                   kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
                   samples=args.samples, reach=args.reach)  # fmt: skip
     cracks = None
     summary = dep.summary()
-    if args.dry_rate is not None:
-        from natmetric.scenes.drying.flow import DryingCase
-
+    if drying is not None:
         if dep.regime == "frozen":
-            cracks = dry_deposit(dep, DryingCase(dry_rate=args.dry_rate, strength=args.strength,
-                                                 yield_=args.yield_))  # fmt: skip
+            cracks = dry_deposit(dep, drying)
             summary["cracks"] = cracks.summary()
         else:
             summary["cracks"] = None
@@ -182,11 +184,11 @@ def cmd_deposit_table(args: argparse.Namespace) -> int:
     from natmetric.studies.progress import progress_bar
     from natmetric.studies.sweeps import check_fresh, checked_output, sweep_command
 
+    cases = table_cases(quick=args.quick, cells=args.cells, t_end=args.t_end)  # checked
     out = checked_output(Path(args.out))
     check_fresh(out, args.resume, args.overwrite)
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
-    cases = table_cases(quick=args.quick, cells=args.cells, t_end=args.t_end)
     done, code = sweep_command("deposit-table", out, lambda: run_table(
         cases, out, jobs=args.jobs, resume=args.resume, overwrite=args.overwrite,
         scheduler=args.scheduler, progress=None if args.quiet else progress_bar()))  # fmt: skip

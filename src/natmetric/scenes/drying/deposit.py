@@ -103,7 +103,9 @@ class Deposit:
         area = float(np.sum(self.theory) * dx)
         return {"tail": tail, "front": front, "tail_theory": t_tail, "front_theory": t_front,
                 "runout_error": front / t_front - 1,
-                "travel_error": (front - self.length) / (t_front - self.length) - 1,
+                "travel_error": float(np.float64(front - self.length)
+                                      / np.float64(t_front - self.length) - 1)
+                if t_front != self.length else math.nan,
                 "height": float(h.max()), "height_theory": float(self.theory.max()),
                 "height_error": float(h.max() / self.theory.max() - 1),
                 "profile_error": float(np.sum(np.abs(h - self.theory)) * dx / area),
@@ -175,7 +177,7 @@ class Deposit:
                       "yield_thickness": shear_yield(self.yield_) / self.g_x,
                       "forcing_ratio": self.g_x * self.h0 / self.yield_,
                       "final_speed": float(self.run.max_speed[k]),
-                      "front_creep": _creep(self.fronts, self.length),
+                      "front_creep": _creep(self.fronts, self.run.times, self.length),
                       "lubrication": {"status": self.theory_status, **self.comparison()},
                       "memory": self.memory(), "switch_off": self.switch_off,
                       "run": {n: run[n] for n in ("cells", "particles", "steps", "area_drift",
@@ -207,12 +209,16 @@ def _extent(x: np.ndarray, h: np.ndarray, edge: float) -> tuple[float, float]:
     return float(x[where[0]]), float(x[where[-1]])
 
 
-def _creep(fronts: np.ndarray, length: float) -> float:
-    """How far the front moved over the last tenth of the run, over its travel."""
+def _creep(fronts: np.ndarray, times: np.ndarray, length: float) -> float:
+    """How far the front moved over the last tenth of the run (from the first sample at
+    or after 0.9 t_end), over its travel; NaN (not known: not frozen) with fewer than
+    three samples or none in that tenth before the last."""
     n = len(fronts)
-    last = fronts[-1] - fronts[min(n - 1, round(0.9 * (n - 1)))]
+    j = int(np.searchsorted(times[:n], 0.9 * times[n - 1])) if n else 0
+    if n < 3 or j >= n - 1:
+        return math.nan
     travel = fronts[-1] - length
-    return float(last / travel) if travel > 0 else 0.0
+    return float((fronts[-1] - fronts[j]) / travel) if travel > 0 else 0.0
 
 
 def along_x(x: np.ndarray, z: np.ndarray, b: tuple, edges: np.ndarray, cell: float,
@@ -290,7 +296,7 @@ def switch_off(h: float, forcing: float, yield_: float, cells: int = 40) -> dict
     if r.status != "ok":
         return {"status": r.status, "alpha_max": None, "alpha_wall": None,
                 "tension_wall": None, "fit": fit}  # fmt: skip
-    alpha = r.samples[-1, 0]
+    alpha = r.samples[-1, r.fields.index("alpha")]
     return {"status": "ok", "alpha_max": float(alpha.max()), "alpha_wall": float(alpha[0]),
             "tension_wall": float(2 * math.sinh(alpha[0])), "fit": fit,
             "fit_in_range": bool(1.0 < ratio < 1.3)}  # fmt: skip
@@ -343,15 +349,16 @@ def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: 
     centres = run.bins + 0.5 * run.dx
     x, h0 = rectangle(length, h, THEORY_CELL * h, reach)
     theory_run = spread(ShallowLayer(g_x, g_z, yield_, slip), x, h0, run.times[1:])
-    if theory_run.reached:
-        theory = np.interp(centres, x, theory_run.h[min(k, theory_run.reached) - 1])
-    else:
+    if 1 <= k <= theory_run.reached:  # the theory at the run's last time (times[1:])
+        theory = np.interp(centres, x, theory_run.h[k - 1])
+    else:  # the theory stopped before it (it says why), or the run never moved
         theory = np.full(len(centres), np.nan)
     fronts = np.array([float(np.nanmax(run.x[j])) for j in range(k + 1)])
     if run.status != "ok":
         regime = run.status
     else:
-        regime = "frozen" if _creep(fronts, length) < FROZEN else "moving"
+        creep = _creep(fronts, run.times, length)
+        regime = "frozen" if creep < FROZEN else "moving"  # NaN: not known, moving
     return Deposit(run=run, h0=h, length=length, yield_=yield_, g_x=g_x, x=centres,
                    thickness=np.where(run.surface[k] > 0, run.surface[k], np.nan),
                    alpha_wall=fields["alpha_wall"], alpha_max=fields["alpha_max"],
@@ -387,6 +394,9 @@ class DepositCracks:
     def summary(self) -> dict:
         """Where it cracks first, and which parts crack across the flow (normal x),
         isotropically or otherwise, by the fraction of the dried columns."""
+        if not self.results:  # no column of the deposit two rows thick
+            return {"columns": 0, "crack_normals": {}, "first_crack_x": None,
+                    "first_crack_normal": None, "first_t_onset": None}  # fmt: skip
         onset = np.array([r.t_onset if r.t_onset is not None else np.inf for r in self.results])
         normals = [r.crack_normal or "none" for r in self.results]
         first = int(np.argmin(onset))

@@ -82,7 +82,14 @@ def error_row(job: dict, message: str) -> dict:
 def table_cases(*, quick: bool = False, cells: int = 4, t_end: float = 4000.0,
                 yields=None, xs=None) -> list[dict]:  # fmt: skip
     """The table's jobs: every (sigma_Y/S, x) of the grid, the block and slope of BLOCK,
-    rho g from the forcing, rho G_x H0 = x sigma_Y."""
+    rho g from the forcing, rho G_x H0 = x sigma_Y; ``cells`` and ``t_end`` checked here,
+    before anything runs."""
+    from natmetric.numerics.problem import MAX_CELLS_2D, MIN_CELLS_2D
+    from natmetric.params import check_number
+
+    cells = int(check_number("cells", cells, f"[{MIN_CELLS_2D}, {MAX_CELLS_2D}]", "",
+                             integer=True))  # fmt: skip
+    t_end = check_number("t_end", t_end, "> 0", "tau0")
     jobs = []
     for y in yields or (QUICK_YIELDS if quick else YIELDS):
         for x in xs or (QUICK_XS if quick else XS):
