@@ -42,6 +42,7 @@ import numpy as np
 from natmetric.errors import NatmetricInputError
 from natmetric.params import check_number
 from natmetric.scenes.drying.flow import DryingCase, dry, in_plane, principal, rest_state
+from natmetric.studies.plane import shear_yield_stress
 
 #: a deposit is frozen when its front moved by less than this fraction of its travel
 #: over the last tenth of the run
@@ -174,7 +175,7 @@ class Deposit:
         run = self.run.summary()
         return clean({"history": "release", "status": run["status"], "regime": self.regime,
                       "unresolved": run["unresolved"], "t_reached": run["t_reached"],
-                      "yield_thickness": shear_yield(self.yield_) / self.g_x,
+                      "yield_thickness": shear_yield_stress(self.yield_) / self.g_x,
                       "forcing_ratio": self.g_x * self.h0 / self.yield_,
                       "final_speed": float(self.run.max_speed[k]),
                       "front_creep": _creep(self.fronts, self.run.times, self.length),
@@ -192,13 +193,6 @@ def extensional_alpha(yield_: float) -> float:
     A stretch that stops leaves at most this much: the memory of a deposit that spread,
     against the Y^2 of a sheared layer stopped by the switch-off (*r)."""
     return 2.0 * math.asinh(0.5 * yield_)
-
-
-def shear_yield(yield_: float) -> float:
-    """tau_Y/S of the 2-D model (natmetric.studies.plane.shear_yield_stress)."""
-    from natmetric.studies.plane import shear_yield_stress
-
-    return shear_yield_stress(yield_)
 
 
 def _extent(x: np.ndarray, h: np.ndarray, edge: float) -> tuple[float, float]:

@@ -97,10 +97,11 @@ def deposit(dep, cracks=None, ax=None):
     top.add_collection(PolyCollection(boxes, array=tension[inside], cmap=cmap, norm=norm,
                                       edgecolors="none"))  # fmt: skip
     top.plot(x, dep.theory, color="k", lw=0.9, ls="--", label="shallow-layer theory")
-    tail, front = dep.extent
-    t_tail, t_front = dep.comparison()["tail_theory"], dep.comparison()["front_theory"]
-    if np.isfinite(t_tail) and np.isfinite(t_front):  # room for the theory's deposit too
-        tail, front = min(tail, t_tail), max(front, t_front)
+    cmp = dep.comparison()
+    tail, front = cmp["tail"], cmp["front"]
+    if np.isfinite(cmp["tail_theory"]) and np.isfinite(cmp["front_theory"]):
+        # room for the theory's deposit too
+        tail, front = min(tail, cmp["tail_theory"]), max(front, cmp["front_theory"])
     if cracks is not None and len(cracks.x):
         lift = 0.12 * float(h.max())
         for xc, r in zip(cracks.x, cracks.results, strict=True):
@@ -109,7 +110,7 @@ def deposit(dep, cracks=None, ax=None):
             if n == "isotropic":
                 top.plot(xc, y, "o", mfc="none", mec="tab:red", ms=4)
             elif n in ("x", "y"):
-                dx_, dy_ = (0.4 * dx * 2, 0.0) if n == "x" else (0.0, 0.35 * lift)
+                dx_, dy_ = (0.8 * dx, 0.0) if n == "x" else (0.0, 0.35 * lift)
                 top.plot([xc - dx_, xc + dx_], [y - dy_, y + dy_], color="tab:red", lw=1.2)
         first = cracks.summary()["first_crack_x"]
         if first is not None:
