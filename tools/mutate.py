@@ -361,6 +361,14 @@ CORE = (
         ("tests/codegen/test_build.py",),
     ),
     Mutation(
+        "plane-supply-not-cut",
+        f"{SRC}/studies/plane.py",
+        "stays = P.x[:, 0] >= inflow.gate",
+        "stays = P.x[:, 0] >= -math.inf",
+        "a supply's cut that leaves the reservoir's paste in the run",
+        ("tests/studies/test_plane_inflow.py",),
+    ),
+    Mutation(
         "plane-torn",
         f"{SRC}/studies/plane.py",
         "        if off.any():",

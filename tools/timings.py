@@ -126,6 +126,18 @@ COMMANDS: dict[str, Command] = {
                         "4", "--plot", "{out}/fig_deposit.png")),
     "deposit-table": Command(("natmetric", "deposit-table", "--out", "{out}/table.csv", "-q"),
                              quick=()),
+    "deposit-supply": Command(("natmetric", "deposit", "--history", "supply-cut", "--dry-rate",
+                               "0.01", "--strength", "0.6", "--json", "--plot",
+                               "{out}/fig_deposit_supply.png"), ("fig_deposit_supply.png",),
+                              ("natmetric", "deposit", "--history", "supply-cut", "--cells",
+                               "4", "--kappa", "200", "--t-end", "200", "--samples", "20",
+                               "--plot", "{out}/fig_deposit_supply.png")),
+    "deposit-supply-far": Command(("natmetric", "deposit", "--history", "supply-cut",
+                                   "--cells", "30", "--t-end", "110", "--samples", "11",
+                                   "--json"), quick=()),
+    "deposit-supply-table": Command(("natmetric", "deposit-table", "--history", "supply-cut",
+                                     "--out", "{out}/fed.csv", "--jobs", "2", "-q"),
+                                    quick=()),
     "mutate": Command(("python", "tools/mutate.py"), quick=()),
 }
 #: the gallery: (title, figure file in docs/, the command that draws it), in page order
@@ -153,6 +165,8 @@ GALLERY: tuple[tuple[str, str, str], ...] = (
     ("The slump to arrest against lubrication theory", "fig_slump.png", "slump"),
     ("A deposit on an incline: its residual tension and crack normals", "fig_deposit.png",
      "deposit"),
+    ("A supply-fed layer, cut, drained and frozen: its residual tension and crack normals",
+     "fig_deposit_supply.png", "deposit-supply"),
 )
 # fmt: on
 

@@ -72,6 +72,13 @@ REFUSED = {
                             "cells"),
     "deposit-table t_end": (["deposit-table", "--out", "t.csv", "--t-end", "0"], "--t-end"),
     "deposit no yield": (["deposit", "--yield", "0"], "yield"),
+    "supply-cut t_cut": (["deposit", "--history", "supply-cut", "--t-cut", "600", "--t-end",
+                          "500"], "--t-cut"),
+    "supply-cut t_cut off the samples": (["deposit", "--history", "supply-cut", "--t-cut",
+                                          "15"], "--t-cut"),
+    "supply-cut length": (["deposit", "--history", "supply-cut", "--length", "5"], "length"),
+    "supply-cut forcing": (["deposit", "--history", "supply-cut", "--gravity", "0.1"],
+                           "wall stress"),
     "deposit save suffix": (["deposit", "--save", "d.csv"], ".nc"),
     "deposit plot format": (["deposit", "--plot", "d.xyz"], "cannot write .xyz"),
 }

@@ -66,6 +66,28 @@ def test_the_flux_is_the_integral_of_the_velocity_profile(h, drive):
     assert float(still) == 0.0  # below yield the layer is at rest
 
 
+@pytest.mark.parametrize("h", [1.0, 2.5])
+def test_the_steady_profile_is_the_flow_curve_integrated_from_the_wall(h):
+    """u(z) of ShallowLayer.profile against the same quadrature afresh: its value at each
+    height, U_s at the top, the flux its integral, and a plug above the yield height."""
+    lay = ShallowLayer(g_x=INCLINE.g_x, g_z=INCLINE.g_z, yield_=INCLINE.yield_, slip=0.05)
+
+    def rate(z):
+        return float(steady_shear_rate(lay.g_x * (h - z), lay.yield_))
+
+    zs = np.linspace(0.0, h, 9)
+    u = lay.profile(h, zs)
+    expected = [lay.slip * rate(0.0) + quad(rate, 0.0, z, limit=200)[0] for z in zs]
+    assert u == pytest.approx(expected, rel=1e-5, abs=1e-12)
+    q, surface = lay.flux(h, lay.g_x)
+    assert u[-1] == pytest.approx(float(surface), rel=1e-9)
+    assert quad(lambda z: float(lay.profile(h, np.array([z]))[0]), 0.0, h,
+                limit=200)[0] == pytest.approx(float(q), rel=1e-5)  # fmt: skip
+    plug = zs > h - lay.yield_stress / lay.g_x
+    assert u[plug] == pytest.approx(u[-1], rel=1e-12)
+    assert lay.profile(h, np.array([-1.0, 2 * h])) == pytest.approx([u[0], u[-1]])  # clipped
+
+
 def kinematic_speed(layer: ShallowLayer, h: float, d: float) -> float:
     """dq/dh of a uniform layer on the incline (h_x = 0), forward by ``d``."""
     return float((layer.flux(h + d, layer.g_x)[0] - layer.flux(h, layer.g_x)[0]) / d)

@@ -295,9 +295,12 @@ def _ghosts(kind, wall, v1, v2):
 
 
 @njit(cache=True)
-def grid_update(G, dt, gx, gz):
-    """Grid velocities from momentum, the body force and the boundaries; G.wall keeps the
-    wall's values."""
+def grid_update(G, dt, gx, gz, t):
+    """Grid velocities from momentum, the body force and the boundaries at the time t;
+    G.wall keeps the wall's values.  A supply (conf[6] > 0) holds the first conf[6] node
+    columns at the velocity (f G.drive[row], 0), f = min(1, t / geom[8]) rising from
+    rest over geom[8] (at once where that is 0), the wall's conditions then applied to
+    them as to any."""
     gv, geom, conf, walls, last = G.velocity, G.geom, G.conf, G.walls, G.wall
     g = G.nodes[0]
     dx = geom[0]
@@ -332,6 +335,14 @@ def grid_update(G, dt, gx, gz):
             else:
                 gv[i, j, 0] = g[i, j, 0] / m + dt * gx
                 gv[i, j, 1] = g[i, j, 1] / m + dt * gz
+    if conf[6] > 0:  # a supply's reservoir: its node columns move at the inflow's profile
+        drive = G.drive
+        ramp = geom[8]
+        f = min(1.0, t / ramp) if ramp > 0.0 else 1.0
+        for i in range(min(conf[6], nx)):
+            for j in range(nz):
+                gv[i, j, 0] = f * drive[j]
+                gv[i, j, 1] = 0.0
     if conf[4]:
         for j in range(nz):
             gv[GHOST, j, 0] = 0.0
@@ -519,7 +530,7 @@ def advance_plane(P, G, R, t_stop, max_steps):
         gx, gz = body_force(pars)
         gx, gz = f * gx, f * gz
         p2g(P, G, dt)
-        grid_update(G, dt, gx, gz)
+        grid_update(G, dt, gx, gz, t + 0.5 * dt)
         g2p(P, G, dt, pars, released, flags)
         jbar(P, G)
         work = 0.0

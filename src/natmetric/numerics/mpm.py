@@ -35,6 +35,11 @@ and momentum during a step:
   rows above hold (W = 0 there keeps the paste off the wall), and its curvature over
   the first cell is the rows' own; the symmetry line x = 0 (the other half as a mirror image,
   folded the same way, on a column of nodes) and periodicity in x;
+* a supply at the upstream end: the node columns upstream of a gate held at the inflow's
+  velocity profile (U = u(z), W = 0; the odd image below the wall as any), brought up
+  from rest over a ramp time, so that the paste there, a reservoir, is sheared at the
+  steady layer's rates and leaves it at its flux; the run takes the reservoir's paste
+  away when the supply is cut (natmetric.studies.plane.Inflow);
 * G2P: v_p, C_p and x_p from the grid, and the velocity gradient L_p = sum v_i
   grad w_ip of the B-splines (exact for a quadratic velocity field; APIC's C_p is
   not, and gives the two rows of points in a cell shear rates that differ by
@@ -185,9 +190,12 @@ def _ghosts(kind, wall, v1, v2):
 
 
 @njit(cache=True)
-def grid_update(G, dt, gx, gz):
-    """Grid velocities from momentum, the body force and the boundaries; G.wall keeps the
-    wall's values."""
+def grid_update(G, dt, gx, gz, t):
+    """Grid velocities from momentum, the body force and the boundaries at the time t;
+    G.wall keeps the wall's values.  A supply (conf[6] > 0) holds the first conf[6] node
+    columns at the velocity (f G.drive[row], 0), f = min(1, t / geom[8]) rising from
+    rest over geom[8] (at once where that is 0), the wall's conditions then applied to
+    them as to any."""
     gv, geom, conf, walls, last = G.velocity, G.geom, G.conf, G.walls, G.wall
     g = G.nodes[0]
     dx = geom[0]
@@ -222,6 +230,14 @@ def grid_update(G, dt, gx, gz):
             else:
                 gv[i, j, 0] = g[i, j, 0] / m + dt * gx
                 gv[i, j, 1] = g[i, j, 1] / m + dt * gz
+    if conf[6] > 0:  # a supply's reservoir: its node columns move at the inflow's profile
+        drive = G.drive
+        ramp = geom[8]
+        f = min(1.0, t / ramp) if ramp > 0.0 else 1.0
+        for i in range(min(conf[6], nx)):
+            for j in range(nz):
+                gv[i, j, 0] = f * drive[j]
+                gv[i, j, 1] = 0.0
     if conf[4]:
         for j in range(nz):
             gv[GHOST, j, 0] = 0.0
@@ -409,7 +425,7 @@ def advance_plane(P, G, R, t_stop, max_steps):
         gx, gz = body_force(pars)
         gx, gz = f * gx, f * gz
         p2g(P, G, dt)
-        grid_update(G, dt, gx, gz)
+        grid_update(G, dt, gx, gz, t + 0.5 * dt)
         g2p(P, G, dt, pars, released, flags)
         jbar(P, G)
         work = 0.0

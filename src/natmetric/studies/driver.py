@@ -277,6 +277,9 @@ class PlaneSetup:
     p: np.ndarray
     times: np.ndarray
     forcing: Forcing = field(default_factory=Forcing)
+    #: changes of the run at output times: {index of the time: f(particles, grid) -> the
+    #: particles from then on}, applied after ``look`` sees that time (a supply's cut)
+    events: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -296,7 +299,8 @@ class PlaneTrajectory:
 
 def integrate_plane(setup: PlaneSetup, look) -> PlaneTrajectory:
     """Advance ``setup`` to each of its ``times`` and call ``look(k, particles)`` there
-    (k the time's index; k = 0 before the first step); stops at the first failure."""
+    (k the time's index; k = 0 before the first step), then its ``events`` of that time;
+    stops at the first failure."""
     k, P, G = setup.kernel, setup.particles, setup.grid
     n = P.x.shape[0]
     R = PlaneRecord(p=np.asarray(setup.p, dtype=float),
@@ -316,6 +320,10 @@ def integrate_plane(setup: PlaneSetup, look) -> PlaneTrajectory:
             status = CFL_EXCEEDED
             break
         look(j, P)
+        if j in setup.events:
+            P = setup.events[j](P, G)
+            R = R._replace(released=np.zeros(P.x.shape[0]),
+                           flags=np.zeros(P.x.shape[0], dtype=np.int64))  # fmt: skip
     return PlaneTrajectory(status=int(status), t=float(R.clock[0]), steps=steps,
                            dt=float(R.clock[1]), budget=R.budget,
                            report=(int(R.report[0]), int(R.report[1])),

@@ -98,6 +98,20 @@ class ShallowLayer:
         return sign * q, sign * surface
 
 
+    def profile(self, h: float, z: np.ndarray) -> np.ndarray:
+        """The velocity u(z) (l0/tau0) of the steady uniform layer of thickness ``h``
+        under G_x at the heights ``z`` (clipped to [0, h]): the slip's lambda r(tau_w),
+        then the shear of r(G_x (h - z')) integrated up from the wall,
+        (I(tau_w) - I(tau(z))) / G_x with I(tau) = int_{tau_Y}^{tau} r(s) ds, and a plug
+        above the yield height; at z = h it is U_s of :meth:`flux`."""
+        s, r, _, zeroth = self._table
+        a = max(abs(self.g_x), 1e-150)
+        tau_w = min(a * h, STRESS_LIMIT)
+        tau = a * (h - np.clip(np.asarray(z, dtype=float), 0.0, h))
+        shear = np.interp(tau_w, s, zeroth, left=0.0) - np.interp(tau, s, zeroth, left=0.0)
+        return np.sign(self.g_x) * (self.slip * np.interp(tau_w, s, r, left=0.0) + shear / a)
+
+
 @dataclass
 class ShallowRun:
     """A shallow layer's history: ``x`` [m] the cell centres, ``h`` [k, m] the thickness

@@ -18,6 +18,7 @@ the fields as an xarray Dataset on (time, xi, zeta).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -281,6 +282,38 @@ def shear_yield_under_tension(yield_: float, tension: float) -> float:
     return math.sqrt(max(y2 + 0.25 * y2 * y2 - 0.25 * tension * tension, 0.0))
 
 
+#: the rows of material points whose quadratic gives the wall value: the third to the
+#: eighth (grid cells 2 to 4).  The first cell's points sit between the wall's condition,
+#: imposed midway between their row of nodes and the ghost row, and the rest of the
+#: layer; their alpha carries the wall's first-order error (2-3 % low at 30-45 cells)
+#: and is left out.
+WALL_ROWS = slice(2, 8)
+
+
+def wall_value(z: np.ndarray, field: np.ndarray, where: np.ndarray | None = None) -> float:
+    """A field at z = 0 from one sample z, field [xi, zeta] of a layer: the least-squares
+    quadratic through the means of its WALL_ROWS rows of material points (over the
+    labels ``where`` [xi, zeta] holds, default all), at z = 0; NaN where a row has none."""
+    if where is None:
+        zz = z[:, WALL_ROWS].mean(axis=0)
+        ff = field[:, WALL_ROWS].mean(axis=0)
+    else:
+        rows = range(z.shape[1])[WALL_ROWS]
+        if not all(where[:, j].any() for j in rows):
+            return math.nan
+        zz = np.array([z[:, j][where[:, j]].mean() for j in rows])
+        ff = np.array([field[:, j][where[:, j]].mean() for j in rows])
+    if not (np.isfinite(zz).all() and np.isfinite(ff).all()):
+        return math.nan
+    return float(np.polyval(np.polyfit(zz, ff, 2), 0.0))
+
+
+def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
+    """The field at z = 0 at each sample of z, field [time, xi, zeta]
+    (:func:`wall_value` over all the labels)."""
+    return np.array([wall_value(z[k], field[k]) for k in range(z.shape[0])])
+
+
 def wall_arrays(scene: Scene, conditions) -> tuple[np.ndarray, list[int]]:
     """The wall's conditions (component, kind, a, c, e of a f + c f' + e = 0, f' the
     inward derivative; the generated ``wall_conditions``) as the grid's [2, 3] array and
@@ -299,8 +332,30 @@ def wall_arrays(scene: Scene, conditions) -> tuple[np.ndarray, list[int]]:
     return walls, kinds
 
 
-def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float]):
+@dataclass(frozen=True)
+class Inflow:
+    """A supply at the upstream end of a 2-D run: the grid's node columns upstream of x =
+    ``gate`` (l0) move at the velocity (u(z), 0), ``profile`` giving u (l0/tau0) at the
+    heights z (l0) of the rows of nodes, brought up from rest linearly over ``ramp``
+    (tau0), until the output time ``t_cut``, when the paste still upstream of the gate
+    (what is left of the reservoir) is taken away: the supply is cut and the layer's
+    upstream end is a free end (natmetric.numerics.mpm).  The label rectangle's part
+    upstream of the gate is the reservoir: long enough that its top, moving at u(H),
+    has not passed the gate by t_cut.  The ramp lets a layer started from rest take the
+    supply up as it starts to flow: held at u(z) from t = 0, the paste at the gate is
+    sheared at once against the paste at rest past it, and carries that start along the
+    wall downstream."""
+
+    gate: float
+    t_cut: float
+    profile: Callable[[np.ndarray], np.ndarray]
+    ramp: float = 0.0
+
+
+def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float],
+               inflow: Inflow | None = None):  # fmt: skip
     """The material points filling the label rectangle and the grid over the reach."""
+    from natmetric.numerics.mpm import GHOST
     from natmetric.numerics.problem import PlaneGrid, PlaneParticles
 
     H, L = vals[scene.depth], vals[scene.width]
@@ -336,9 +391,15 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     p_scene = [vals[n] for n in scene.params]
     walls, kinds = wall_arrays(scene, kernel.wall_conditions(np.array(p_scene)))
     zeta_b = 0.25 * math.sqrt(kappa + 1.0) * dx  # damps the pressure waves at the grid scale
-    geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi])
+    ramp = 0.0 if inflow is None else inflow.ramp
+    geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi, ramp])
+    drive = np.zeros(ngz)
+    gate = 0
+    if inflow is not None:  # the node columns with x_i = x_lo + (i - GHOST) dx < gate
+        gate = GHOST + math.ceil((inflow.gate - x_lo) / dx - 1e-9)
+        drive = np.asarray(inflow.profile((np.arange(ngz) - GHOST + 0.5) * dx), dtype=float)
     conf = np.array([int(periodic), nxper, kinds[0], kinds[1], int(bool(kernel.SYMMETRY)),
-                     P2G_CHUNKS], dtype=np.int64)  # fmt: skip
+                     P2G_CHUNKS, gate], dtype=np.int64)  # fmt: skip
     q = np.zeros((n, 3))
     q[:, 0] = q[:, 1] = 1.0
     F = np.zeros((n, 4))
@@ -348,7 +409,7 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
                            C=np.zeros((n, 4)), q=q, J=np.ones(n), F=F, m=V.copy(), V=V)
     grid = PlaneGrid(nodes=np.zeros((P2G_CHUNKS, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
                      cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls,
-                     wall=np.zeros((ngx, 2)))
+                     wall=np.zeros((ngx, 2)), drive=drive)
     return parts, grid, xi, zeta, dx, (sx, sz), (x_lo, x_hi)
 
 
@@ -374,8 +435,8 @@ def _stretch(F: np.ndarray) -> float:
 
 def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int | None = None,
               reach: tuple[float, float] | None = None, samples: int = DEFAULT_SAMPLES,
-              spec_text: str = "", committed: bool = False,
-              threads: int | None = None) -> PlaneRun:  # fmt: skip
+              spec_text: str = "", committed: bool = False, threads: int | None = None,
+              inflow: Inflow | None = None) -> PlaneRun:  # fmt: skip
     """Integrate a 2-D label scene from rest to ``t_end`` (see the module docstring).
 
     Parameters
@@ -394,6 +455,11 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     threads : int, optional
         Threads of the parallel loops (default: numba's from PARALLEL_MIN_POINTS
         material points on, else 1).
+    inflow : Inflow, optional
+        A supply at the upstream end, cut at one of the output times (or never, at
+        t_cut >= t_end): the labels taken away then hold NaN from that sample on, the
+        area's drift is counted from the cut, and the energy residual is not reported
+        (the supply's work is not in the budget).
     """
     from natmetric.declaration.registry import committed_kernel
     from natmetric.studies.driver import PlaneSetup, forcing_of, integrate_plane
@@ -416,10 +482,12 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
             kernel = build(scene, spec_text)
     points = max(1, round(PPC * L / (H / cells))) * PPC * cells
     use = _threads(points, threads)
-    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach)
+    times = np.linspace(0.0, t_end, samples + 1)
+    cut = _cut_time(kernel, inflow, times, L)
+    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach,
+                                                            inflow)  # fmt: skip
     p_scene = np.array([vals[n] for n in scene.params], dtype=float)
     forcing, _ = forcing_of(scene, vals)
-    times = np.linspace(0.0, t_end, samples + 1)
     nx, nz = len(xi), len(zeta)
     bins = np.arange(x_lo, x_hi + dx, dx)
     keep = {name: np.full((samples + 1, nx, nz), np.nan)
@@ -430,12 +498,17 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     surface = np.full((samples + 1, len(bins)), np.nan)
     kappa = vals["kappa"]
     free_left = not (kernel.PERIODIC or kernel.SYMMETRY)  # the left side a free surface
+    alive = np.arange(nx * nz)  # the label (xi, zeta) of each material point, zeta fastest
+    area_cut, now = [math.nan], [parts]  # the area after the cut; the particles running
+
+    def put(name: str, k: int, values: np.ndarray) -> None:
+        keep[name][k].flat[alive] = values
 
     def look(k: int, P) -> None:
-        keep["x"][k] = P.x[:, 0].reshape(nx, nz)
-        keep["z"][k] = P.x[:, 1].reshape(nx, nz)
+        put("x", k, P.x[:, 0])
+        put("z", k, P.x[:, 1])
         for f, name in enumerate(("bxx", "bzz", "bxz")):
-            keep[name][k] = P.q[:, f].reshape(nx, nz)
+            put(name, k, P.q[:, f])
         diag["kinetic"][k] = 0.5 * float(np.sum(P.m * (P.v**2).sum(axis=1)))
         diag["elastic"][k] = float(np.sum(P.V * 0.5 * (P.q[:, 0] + P.q[:, 1] - 2.0)))
         diag["volumetric"][k] = float(np.sum(P.V * 0.5 * kappa * (P.J - 1.0) ** 2))
@@ -445,8 +518,19 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         diag["max_speed"][k] = float(np.sqrt((P.v**2).sum(axis=1).max()))
         surface[k] = free_surface(keep["x"][k], keep["z"][k], bins, dx, left=free_left)
 
+    def cut_supply(P, G):
+        """The supply cut: the reservoir's paste upstream of the gate taken away."""
+        nonlocal alive
+        G.conf[6] = 0
+        stays = P.x[:, 0] >= inflow.gate
+        alive = alive[stays]
+        P = type(P)(*(np.ascontiguousarray(a[stays]) for a in P))
+        area_cut[0] = float(np.sum(P.V * P.J))
+        now[0] = P
+        return P
+
     setup = PlaneSetup(kernel=kernel, particles=parts, grid=grid, p=p_scene, times=times,
-                       forcing=forcing)
+                       forcing=forcing, events={} if cut is None else {cut: cut_supply})
     import numba
 
     most = numba.get_num_threads()
@@ -458,9 +542,10 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     unresolved = ""
     if traj.status == UNRESOLVED:
         p, why = traj.report
+        at = now[0].x[p]
         unresolved = (f"at t = {traj.t:.6g} tau0, the particle of labels (xi, zeta) = "
-                      f"({labels_of(xi, zeta, p)}) at (x, z) = ({parts.x[p, 0]:.4g}, "
-                      f"{parts.x[p, 1]:.4g}): {REASONS.get(why, 'unknown')}")  # fmt: skip
+                      f"({labels_of(xi, zeta, int(alive[p]))}) at (x, z) = ({at[0]:.4g}, "
+                      f"{at[1]:.4g}): {REASONS.get(why, 'unknown')}")  # fmt: skip
     elif traj.status != OK:
         unresolved = f"stopped at t = {traj.t:.6g} tau0: {STATUS[traj.status]}"
     status = STATUS[traj.status]
@@ -471,6 +556,16 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         tear = torn_apart(keep["x"], keep["z"], times, dx)
         if tear:
             status, unresolved = "torn", tear
+    extra = {}
+    if inflow is not None:  # the area from the cut on; the supply's work is not counted
+        extra["energy_residual"] = None
+        k = int(np.sum(np.isfinite(diag["area"]))) - 1
+        before = diag["area"][: (k if cut is None else min(k, cut)) + 1]
+        drift = float(np.max(np.abs(before / before[0] - 1)))
+        if cut is not None and k > cut:
+            drift = max(drift, float(np.max(np.abs(diag["area"][cut + 1:k + 1] / area_cut[0]
+                                                   - 1))))  # fmt: skip
+        extra["area_drift"] = drift
     return PlaneRun(scene=scene, params=dict(vals), status=status, times=times,
                     xi=xi, zeta=zeta, x=keep["x"], z=keep["z"],
                     fields={n: keep[n] for n in ("bxx", "bzz", "bxz")}, surface=surface,
@@ -479,7 +574,28 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                     max_stretch=diag["max_stretch"], max_speed=diag["max_speed"],
                     budget=traj.budget, cells=cells, dx=dx,
                     steps=traj.steps, wall_seconds=traj.wall_seconds,
-                    unresolved=unresolved)  # fmt: skip
+                    unresolved=unresolved, extra=extra)  # fmt: skip
+
+
+def _cut_time(kernel, inflow: Inflow | None, times: np.ndarray, length: float) -> int | None:
+    """The output time at which ``inflow`` is cut (None: no supply, or not cut before the
+    end), or a clear error for a supply the scene or its times cannot hold."""
+    if inflow is None:
+        return None
+    if kernel.PERIODIC or kernel.SYMMETRY:
+        raise NatmetricInputError("a supply needs a free upstream end (not a periodic scene "
+                                  "or a plane of symmetry)", ("inflow",))  # fmt: skip
+    check_number("gate", inflow.gate, f"(0, {length:g})", "l0")
+    check_number("t_cut", inflow.t_cut, "> 0", "tau0")
+    check_number("ramp", inflow.ramp, f"[0, {inflow.t_cut:g}]", "tau0", why="by t_cut")
+    if inflow.t_cut >= times[-1]:
+        return None
+    k = int(np.argmin(np.abs(times - inflow.t_cut)))
+    if abs(times[k] - inflow.t_cut) > 1e-9 * times[-1]:
+        step = times[1] - times[0]
+        raise NatmetricInputError(f"t_cut = {inflow.t_cut:g} must be one of the output times "
+                                  f"(multiples of t_end/samples = {step:g})", ("t_cut",))
+    return k
 
 
 def not_definite(fields: dict, times: np.ndarray, xi: np.ndarray, zeta: np.ndarray) -> str:
@@ -522,17 +638,19 @@ def pieces(x: np.ndarray, z: np.ndarray, cell: float) -> np.ndarray:
 
 
 def torn_apart(x: np.ndarray, z: np.ndarray, times: np.ndarray, cell: float) -> str:
-    """Where the paste of the samples x, z [time, xi, zeta] (NaN where not reached) first
-    came apart into pieces (:func:`pieces`), or "": a neck stretched thinner than the grid
-    resolves, which the material point method no longer holds together (the pieces share
-    no grid node and move apart), so that what follows is not the continuum's."""
+    """Where the paste of the samples x, z [time, xi, zeta] (NaN where not reached, or
+    where a supply's cut took the label away) first came apart into pieces
+    (:func:`pieces`), or "": a neck stretched thinner than the grid resolves, which the
+    material point method no longer holds together (the pieces share no grid node and
+    move apart), so that what follows is not the continuum's."""
     for k in range(len(times)):
-        if not (np.isfinite(x[k]).all() and np.isfinite(z[k]).all()):
+        there = np.isfinite(x[k]) & np.isfinite(z[k])
+        if not there.any():
             break
-        piece = pieces(x[k], z[k], cell)
+        piece = pieces(x[k][there], z[k][there], cell)
         off = piece > 0
         if off.any():
-            xs = x[k][off]
+            xs = x[k][there][off]
             return (f"the paste came apart at t = {times[k]:.4g} tau0 into {piece.max() + 1} "
                     f"pieces, {off.mean():.2%} of its material points off the largest, "
                     f"between x = {xs.min():.4g} and {xs.max():.4g}: a gap of three grid cells "
@@ -557,8 +675,10 @@ def top_edge(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _highest(px: np.ndarray, pz: np.ndarray, bins: np.ndarray, width: float) -> np.ndarray:
     """The highest of the points (px, pz) in each bin (-inf where there is none)."""
+    ok = np.isfinite(px) & np.isfinite(pz)  # a label a supply's cut took away: NaN
+    px, pz = px[ok], pz[ok]
     idx = np.floor((px - bins[0]) / width).astype(int)
-    ok = (idx >= 0) & (idx < len(bins)) & np.isfinite(pz)
+    ok = (idx >= 0) & (idx < len(bins))
     h = np.full(len(bins), -np.inf)
     np.maximum.at(h, idx[ok], pz[ok])
     return h

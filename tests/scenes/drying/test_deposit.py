@@ -20,6 +20,7 @@ from natmetric.scenes.drying.deposit import (
     switch_off,
 )
 from natmetric.scenes.drying.flow import DryingCase
+from natmetric.studies.plane import shear_yield_stress
 
 
 def _slab(a: float = 0.04, length: float = 4.0, h: float = 0.5, n: int = 32, rows: int = 8):
@@ -160,6 +161,34 @@ def test_the_table_runs_each_case_through_the_sweep_store_and_resumes(tmp_path):
     assert (again.written, again.already) == (0, 1)  # nothing run twice
 
 
+def test_the_supply_cut_table_runs_its_cases_with_their_own_times(tmp_path):
+    from natmetric.scenes.drying.memory_table import read_table, run_table, table_cases
+
+    (case,) = table_cases(history="supply-cut", quick=True, xs=(2.5,), cells=4, t_end=300.0)
+    assert case["t_cut"] == 60.0  # 43 / its steady wall rate 0.80, rounded up to 10
+    assert case["gravity"] * math.sin(case["angle"]) * case["h"] == pytest.approx(0.75)
+    (release_case,) = table_cases(quick=True, xs=(1.5,))
+    assert "history" not in release_case  # a release's store key as before
+    out = tmp_path / "fed.csv"
+    assert run_table([case], out, jobs=1).failed == 0
+    (row,) = read_table(out)
+    assert row["history"] == "supply-cut" and row["status"] == "ok"
+    assert row["runout_error"] is None and row["far_layer2d_error"] < -0.1  # 4 cells
+    assert row["alpha_max_over_switch_off"] == pytest.approx(
+        row["alpha_max_mean"] / row["switch_off_alpha_max"])
+
+
+def test_the_command_and_the_function_feed_the_same_layer_by_default():
+    import inspect
+
+    from natmetric.scenes.drying.deposit import supply_cut
+    from natmetric.scenes.drying.params import SUPPLY
+
+    defaults = {n: p.default for n, p in inspect.signature(supply_cut).parameters.items()}
+    for name, param in SUPPLY.items():
+        assert defaults["yield_" if name == "yield" else name] == param.default, name
+
+
 def test_the_command_and_the_function_release_the_same_block_by_default():
     import inspect
 
@@ -185,3 +214,73 @@ def test_a_deposit_with_no_column_two_rows_thick_dries_nowhere_and_says_so():
     empty = DepositCracks(x=np.zeros(0), results=[])
     assert empty.summary() == {"columns": 0, "crack_normals": {}, "first_crack_x": None,
                                "first_crack_normal": None, "first_t_onset": None}
+
+
+@pytest.fixture(scope="module")
+def fed():
+    """The Fig. E material's supply-fed layer on 8 cells, cut at t = 100, to t = 200."""
+    from natmetric.scenes.drying.deposit import supply_cut
+
+    return supply_cut(cells=8, kappa=200.0, t_end=200.0, samples=20)
+
+
+def test_a_fed_layer_far_from_its_ends_is_the_steady_column_and_drains_after_the_cut(fed):
+    far = fed.far_field
+    s_w = fed.g_x * fed.h0
+    assert far["alpha_wall_steady"] == pytest.approx(-0.5 * math.log(1 - s_w * s_w))
+    # the column started up the same way is steady by t_cut = 100 (0.06 %)
+    assert far["alpha_wall_column"] == pytest.approx(far["alpha_wall_steady"], rel=2e-3)
+    assert far["thickness"] == pytest.approx(fed.h0, rel=0.02)  # fed at the steady flux
+    # 8 cells do not resolve the wall's alpha (the periodic layer on them is 14 % low): said
+    assert far["grid_resolves_wall"] is False and far["layer2d_error"] < -0.1
+    # after the cut the layer drains toward H_f = tau_Y/(rho G_x) from above
+    h_f = shear_yield_stress(0.3) / fed.g_x
+    assert far["yield_thickness"] == pytest.approx(h_f)
+    assert h_f < far["frozen_thickness"] < 0.9 * fed.h0
+    summary = fed.summary()
+    assert summary["history"] == "supply-cut" and "lubrication" not in summary
+    assert summary["forcing_ratio"] == pytest.approx(2.0, rel=1e-3)
+
+
+def test_a_fed_layers_deposit_has_its_fields_where_the_cut_left_paste(fed):
+    k = fed.run.reached - 1
+    gone = ~np.isfinite(fed.run.x[k])
+    assert gone.any()  # the reservoir taken away
+    tail, front = fed.extent
+    assert tail >= fed.far_field["gate"] - 2 * fed.run.dx
+    inside = (fed.x > tail) & (fed.x < front) & np.isfinite(fed.thickness)
+    assert np.isfinite(fed.alpha_max[inside]).all() and np.isfinite(fed.tension[inside]).all()
+    ds = fed.to_dataset()
+    assert ds.attrs["deposit_history"] == "supply-cut" and "theory" not in ds
+
+
+def test_a_fed_layer_that_cannot_be_run_is_refused():
+    from natmetric.scenes.drying.deposit import supply_cut
+
+    with pytest.raises(NatmetricInputError, match="length"):
+        supply_cut(length=10.0)  # the far field 6 H past the gate outside the layer
+    with pytest.raises(NatmetricInputError, match="t_cut"):
+        supply_cut(t_cut=2000.0)
+    with pytest.raises(NatmetricInputError, match="wall stress"):
+        supply_cut(gravity=0.1)  # below its yield stress: it never flows
+
+
+def test_the_fed_profile_is_the_weakly_compressed_steady_layer():
+    """fed_profile: the steady layer of paste compressed by its weight, J = 1 - rho g_z
+    (H - Z)/kappa, shearing at r(J sigma) (its state carries the Kirchhoff stress): the
+    incompressible ShallowLayer.profile as kappa grows, its top lower and slower by
+    O(rho g_z H/kappa) otherwise."""
+    from natmetric.scenes.drying.deposit import fed_profile
+    from natmetric.studies.lubrication import ShallowLayer
+
+    layer = ShallowLayer(0.12, 0.12 / math.tan(0.3), 0.3)
+    z = np.linspace(0.0, 5.0, 11)
+    stiff = fed_profile(layer, 5.0, 1e12)
+    assert stiff(z) == pytest.approx(layer.profile(5.0, z), rel=1e-6, abs=1e-12)
+    soft = fed_profile(layer, 5.0, 200.0)
+    squeeze = layer.g_z * 5.0 / 200.0  # |J - 1| at the wall
+    top = float(layer.profile(5.0, np.array([5.0]))[0])
+    # slower by more than the squeeze: the rate falls faster than the stress near yield
+    assert top * (1 - 5 * squeeze) < soft(np.array([5.0]))[0] < top * (1 - 2 * squeeze)
+    # the top of the compressed layer lies at int J dZ = H (1 - squeeze / 2): a plug above
+    assert soft(np.array([5.0 * (1 - 0.5 * squeeze)]))[0] == pytest.approx(soft(np.array([5.0]))[0])

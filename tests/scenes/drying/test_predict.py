@@ -149,3 +149,31 @@ def test_a_slope_experiment_is_driven_by_the_streamwise_gravity_g_sin_theta():
     slope = Experiment("slope", thickness=0.01, density=1500.0, duration=1.0, angle=30.0)
     case, _ = case_of(Material(**FIT["parameters"]), slope)
     assert case.forcing == pytest.approx(1500 * 9.80665 * 0.5 * 0.01 / 100, rel=1e-6)
+
+
+def test_a_fed_paste_is_predicted_from_its_2d_deposit_dried_x_by_x(monkeypatch):
+    """The supply cut in SI units: the model's layer h = H/l0 at the forcing rho g sin(theta)
+    H/S, fed for the shorter of T* and the time it takes to become steady, its deposit's
+    tension in Pa and its cracks (a coarse grid here: the conversion and the plumbing)."""
+    import functools
+    import math
+
+    from natmetric.scenes.drying import deposit, predict as module
+
+    monkeypatch.setattr(module, "FED_CELLS", 4)
+    monkeypatch.setattr(deposit, "supply_cut",
+                        functools.partial(deposit.supply_cut, kappa=200.0, t_end=2000.0))
+    l0 = 1.0 / math.sqrt(1500.0 * 100.0)  # eta_p / sqrt(rho S), m
+    theta = math.degrees(math.asin(0.6 * 100.0 / (1500.0 * 9.80665 * 5 * l0)))
+    exp = Experiment("supply-cut", thickness=5 * l0, density=1500.0, duration=50.0,
+                     angle=theta, dry_rate=1.0, strength=60.0)  # fmt: skip
+    p = predict(FIT, exp, n_samples=0)["prediction"]
+    assert p["h"] == pytest.approx(5.0) and p["forcing"] == pytest.approx(0.6)
+    assert p["t_cut"] == pytest.approx(100.0)  # the steady time, shorter than 50 s = 5000 tau0
+    assert p["regime"] == "frozen" and p["far_field_resolved"] is False
+    assert 0 < p["residual_tension_mean_Pa"] <= p["residual_tension_Pa"] < 100.0
+    assert sum(p["crack_normals"].values()) == pytest.approx(1.0)
+    assert p["crack_normal"] in p["crack_normals"]
+    with pytest.raises(NatmetricInputError, match="amplitude"):
+        Experiment("supply-cut", thickness=0.01, density=1500, duration=1, angle=10,
+                   amplitude=0.1)  # fmt: skip

@@ -39,6 +39,7 @@ PUBLIC = {
     "crack": "natmetric.scenes.drying.history:crack",
     "residual_memory": "natmetric.scenes.drying.history:residual_memory",
     "release": "natmetric.scenes.drying.deposit:release",
+    "supply_cut": "natmetric.scenes.drying.deposit:supply_cut",
     "dry_deposit": "natmetric.scenes.drying.deposit:dry_deposit",
     "Experiment": "natmetric.scenes.drying.predict:Experiment",
     "predict": "natmetric.scenes.drying.predict:predict",

@@ -111,6 +111,8 @@ def cmd_predict(args: argparse.Namespace) -> int:
                      duration=args.duration, angle=args.angle, amplitude=args.amplitude,
                      frequency=args.frequency, dry_rate=args.dry_rate,
                      strength=args.strength)  # fmt: skip
+    if args.samples is None:
+        args.samples = 0 if args.history == "supply-cut" else 16
     result = predict(read_material(args.fit), exp, n_samples=args.samples,
                      accept_unidentified=args.accept_unidentified)  # fmt: skip
     if args.json:
@@ -140,8 +142,27 @@ def cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+#: the deposit command's other options, by history: (cells, samples, reach)
+DEPOSIT_RUNS = {"release": (8, 60, 30.0), "supply-cut": (16, 100, 150.0)}
+
+
+def _deposit_defaults(args: argparse.Namespace) -> None:
+    """Fill the options left unset with the history's defaults."""
+    from natmetric.scenes.drying.params import RELEASE, SUPPLY
+
+    params = RELEASE if args.history == "release" else SUPPLY
+    for name, p in params.items():
+        dest = "yield_" if name == "yield" else name
+        if getattr(args, dest) is None:
+            setattr(args, dest, p.default)
+    for dest, value in zip(("cells", "samples", "reach"), DEPOSIT_RUNS[args.history],
+                           strict=True):  # fmt: skip
+        if getattr(args, dest) is None:
+            setattr(args, dest, value)
+
+
 def cmd_deposit(args: argparse.Namespace) -> int:
-    from natmetric.scenes.drying.deposit import dry_deposit, release
+    from natmetric.scenes.drying.deposit import dry_deposit, release, supply_cut
     from natmetric.studies.dataset import check_distinct, check_output, to_netcdf
     from natmetric.studies.flags import print_summary
 
@@ -150,14 +171,21 @@ def cmd_deposit(args: argparse.Namespace) -> int:
         plot_target(args.plot)
     if args.save:
         check_output(args.save, (".nc",), "--save")
+    _deposit_defaults(args)
     drying = None
     if args.dry_rate is not None:  # checked before anything runs
         from natmetric.scenes.drying.flow import DryingCase
 
         drying = DryingCase(dry_rate=args.dry_rate, strength=args.strength, yield_=args.yield_)
-    dep = release(args.h, args.length, args.gravity, args.angle, args.yield_,
-                  kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
-                  samples=args.samples, reach=args.reach)  # fmt: skip
+    if args.history == "release":
+        dep = release(args.h, args.length, args.gravity, args.angle, args.yield_,
+                      kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
+                      samples=args.samples, reach=args.reach)  # fmt: skip
+    else:
+        dep = supply_cut(args.h, args.gravity, args.angle, args.yield_, length=args.length,
+                         t_cut=args.t_cut, kappa=args.kappa,
+                         t_end=args.t_end,
+                         cells=args.cells, samples=args.samples, reach=args.reach)  # fmt: skip
     cracks = None
     summary = dep.summary()
     if drying is not None:
@@ -184,7 +212,11 @@ def cmd_deposit_table(args: argparse.Namespace) -> int:
     from natmetric.studies.progress import progress_bar
     from natmetric.studies.sweeps import check_fresh, checked_output, sweep_command
 
-    cases = table_cases(quick=args.quick, cells=args.cells, t_end=args.t_end)  # checked
+    fed = args.history == "supply-cut"
+    cells = args.cells if args.cells is not None else (8 if fed else 4)
+    t_end = args.t_end if args.t_end is not None or fed else 4000.0
+    cases = table_cases(quick=args.quick, cells=cells, t_end=t_end,
+                        history=args.history)  # checked
     out = checked_output(Path(args.out))
     check_fresh(out, args.resume, args.overwrite)
     if args.scheduler is not None:
@@ -213,25 +245,45 @@ def cmd_deposit_table(args: argparse.Namespace) -> int:
 def add_commands(sub) -> None:
     """Add ``crack``, ``crack-map``, ``deposit`` and ``predict`` to the command line's
     subparsers."""
-    from natmetric.scenes.drying.params import RELEASE
-    from natmetric.studies.flags import param_arguments
+    from natmetric.scenes.drying.params import RELEASE, SUPPLY
     from natmetric.studies.layer import case_arguments
 
-    dp = sub.add_parser("deposit", help="a block released on an incline flows and freezes: "
-                                        "its deposit along x, its memory and, with --dry-rate "
-                                        "and --strength, where it cracks")  # fmt: skip
-    dp.add_argument("--history", choices=("release",), default="release",
-                    help="how the deposit was made: release, a block let go on the incline "
-                         "(default release)")  # fmt: skip
-    param_arguments(dp, RELEASE, RELEASE)
-    dp.add_argument("--cells", type=int, default=8,
-                    help="grid cells across the block's thickness, in [4, 256] (default 8: "
-                         "4 runs 6 times faster, its deposit under 2 cells thick)")  # fmt: skip
-    dp.add_argument("--samples", type=int, default=60,
-                    help="output times, in [2, 100000] (default 60)")  # fmt: skip
-    dp.add_argument("--reach", type=float, default=30.0,
-                    help="how far (l0) the grid extends beyond the block's front, in (0, 1e4] "
-                         "(default 30)")  # fmt: skip
+    dp = sub.add_parser("deposit", help="a block released on an incline, or a layer whose "
+                                        "supply is cut, flows and freezes: its deposit along "
+                                        "x, its memory and, with --dry-rate and --strength, "
+                                        "where it cracks")  # fmt: skip
+    dp.add_argument("--history", choices=tuple(DEPOSIT_RUNS), default="release",
+                    help="how the deposit was made: release, a block let go on the incline; "
+                         "supply-cut, a layer fed at its upstream end until --t-cut, then "
+                         "drained (default release)")  # fmt: skip
+    for name in dict.fromkeys([*RELEASE, *SUPPLY]):
+        tables = [(h, t[name]) for h, t in (("release", RELEASE), ("supply-cut", SUPPLY))
+                  if name in t]  # fmt: skip
+        units = "" if tables[0][1].units in ("-", "1", "") else f", {tables[0][1].units}"
+        if len({p.doc for _, p in tables}) == 1:
+            text = f"{tables[0][1].doc}{units} (default: " + ", ".join(
+                f"{h} {p.default:g}" for h, p in tables) + ")"
+        else:
+            text = "; ".join(f"{h}: {p.doc}{units} (default {p.default:g})" for h, p in tables)
+        if name == "t_end":
+            text += "; supply-cut: 10 t_cut"
+        dp.add_argument(f"--{name.replace('_', '-')}", dest="yield_" if name == "yield" else name,
+                        type=float, default=None, help=text)  # fmt: skip
+    dp.add_argument("--t-cut", type=float, default=None,
+                    help="supply-cut: when the supply is cut, tau0, a multiple of "
+                         "t_end/samples (default: once the wall has sheared 43 at its steady "
+                         "rate, rounded up to 10: 100 for the defaults)")  # fmt: skip
+    runs = {k: [f"{h} {v[k]:g}" for h, v in DEPOSIT_RUNS.items()] for k in range(3)}
+    dp.add_argument("--cells", type=int, default=None,
+                    help="grid cells across the thickness, in [4, 256] (default: "
+                         f"{', '.join(runs[0])}; 4 runs a release 6 times faster, its "
+                         "deposit under 2 cells thick; 8 a supply cut 8 times faster, its "
+                         "wall's alpha then 25 %% low, and 30 resolve that to 1 %%)")  # fmt: skip
+    dp.add_argument("--samples", type=int, default=None,
+                    help=f"output times, in [2, 100000] (default: {', '.join(runs[1])})")
+    dp.add_argument("--reach", type=float, default=None,
+                    help="how far (l0) the grid extends beyond the paste's front, in (0, 1e4] "
+                         f"(default: {', '.join(runs[2])})")  # fmt: skip
     _drying_arguments(dp, until=False, required=False)
     dp.add_argument("--json", action="store_true", help="print one JSON object")
     dp.add_argument("--plot", metavar="FILE",
@@ -243,16 +295,26 @@ def add_commands(sub) -> None:
     declare(dp, Idle(("--dry-rate",), lambda a: a.strength is None,
                      "without --strength: drying needs the tensile strength too"),
             Idle(("--strength",), lambda a: a.dry_rate is None,
-                 "without --dry-rate: drying needs the contraction rate too"))  # fmt: skip
+                 "without --dry-rate: drying needs the contraction rate too"),
+            Idle(("--t-cut",), lambda a: a.history == "release",
+                 "with --history release: a release has no supply to cut"),
+            Idle(("--slip",), lambda a: a.history == "supply-cut",
+                 "with --history supply-cut: the fed layer holds no slip, as the paper's "
+                 "column"))  # fmt: skip
 
-    dt = sub.add_parser("deposit-table", help="the residual alpha of released deposits "
-                                              "against the switch-off's and the paper's (*r), "
-                                              "over sigma_Y/S and the forcing")  # fmt: skip
+    dt = sub.add_parser("deposit-table", help="the residual alpha of deposits (released, or "
+                                              "fed and cut) against the switch-off's and the "
+                                              "paper's (*r), over sigma_Y/S and the forcing")
     dt.add_argument("--out", required=True, help="output CSV (its store beside it; required)")
-    dt.add_argument("--cells", type=int, default=4,
-                    help="grid cells across each block's thickness, in [4, 256] (default 4)")
-    dt.add_argument("--t-end", type=float, default=4000.0,
-                    help="end of each run, tau0, > 0 (default 4000)")  # fmt: skip
+    dt.add_argument("--history", choices=tuple(DEPOSIT_RUNS), default="release",
+                    help="the deposits: release (blocks let go) or supply-cut (layers fed, "
+                         "then cut) (default release)")  # fmt: skip
+    dt.add_argument("--cells", type=int, default=None,
+                    help="grid cells across each deposit's thickness, in [4, 256] (default: "
+                         "release 4, supply-cut 8)")  # fmt: skip
+    dt.add_argument("--t-end", type=float, default=None,
+                    help="end of each run, tau0, > 0 (default: release 4000; supply-cut ten "
+                         "times each case's cut)")  # fmt: skip
     dt.add_argument("--jobs", type=jobs_arg, default=None,
                     help="processes, an integer >= 1 (default: all cores)")  # fmt: skip
     dt.add_argument("--resume", action="store_true", help="keep the cases already in --out")
@@ -321,10 +383,12 @@ def add_commands(sub) -> None:
     pr = sub.add_parser("predict", help="a fitted paste in an experiment: regime, residual "
                                         "tension, crack orientation, with uncertainty")  # fmt: skip
     pr.add_argument("fit", metavar="FIT.json", help="from natmetric fit --json")
-    pr.add_argument("--history", choices=("slope", "shake"), required=True,
-                    help="the experiment: slope or shake (required)")  # fmt: skip
-    pr.add_argument("--angle", type=float, help="slope (required): inclination, degrees, "
-                                                "in (0, 90)")  # fmt: skip
+    pr.add_argument("--history", choices=("slope", "shake", "supply-cut"), required=True,
+                    help="the experiment: slope, shake, or supply-cut (a layer fed down the "
+                         "slope for --duration, then drained: a 2-D run of minutes per "
+                         "material) (required)")  # fmt: skip
+    pr.add_argument("--angle", type=float, help="slope and supply-cut (required): "
+                                                "inclination, degrees, in (0, 90)")  # fmt: skip
     pr.add_argument("--amplitude", type=float, help="shake (required): amplitude, m, > 0")
     pr.add_argument("--frequency", type=float, help="shake (required): frequency, Hz, > 0")
     pr.add_argument("--thickness", type=float, required=True,
@@ -332,16 +396,17 @@ def add_commands(sub) -> None:
     pr.add_argument("--density", type=float, required=True,
                     help="paste density, kg/m^3, > 0 (required)")  # fmt: skip
     pr.add_argument("--duration", type=float, required=True,
-                    help="flow or shaking time T*, s, > 0, then as long at rest "
-                         "(required)")  # fmt: skip
+                    help="flow or shaking time T*, s, > 0, then as long at rest; supply-cut: "
+                         "the supply's time, run up to the time the layer takes to become "
+                         "steady (required)")  # fmt: skip
     pr.add_argument("--dry-rate", type=float,
                     help="drying rate R, 1/s, > 0, with --strength (default: no drying)")
     pr.add_argument("--strength", type=float,
                     help="tensile strength sigma_c, Pa, > 0, with --dry-rate (default: no "
                          "drying)")  # fmt: skip
-    pr.add_argument("--samples", type=int, default=16,
-                    help="materials drawn from the fit's uncertainties, an integer >= 1 "
-                         "(default 16)")  # fmt: skip
+    pr.add_argument("--samples", type=int, default=None,
+                    help="materials drawn from the fit's uncertainties, an integer >= 0 "
+                         "(default 16; supply-cut 0: each is a 2-D run)")  # fmt: skip
     pr.add_argument("--accept-unidentified", action="store_true",
                     help="predict from a fit with a parameter the data do not determine "
                          "(unidentified, on a bound, at the ceiling), drawing it over its "

@@ -86,6 +86,10 @@ class Deposit:
     switch_off: dict
     regime: str
     columns: dict = field(default_factory=dict, repr=False)
+    #: how it was made: release, or supply-cut (then ``far_field``: the layer far from
+    #: its ends against the uniform layer, before the cut and frozen; see :func:`supply_cut`)
+    history: str = "release"
+    far_field: dict = field(default_factory=dict)
 
     @property
     def extent(self) -> tuple[float, float]:
@@ -139,9 +143,9 @@ class Deposit:
 
         from natmetric.studies.dataset import finish, info, provenance, results
 
+        names = ("thickness", "theory", "alpha_wall", "alpha_max", "tension_wall", "tension")
         data = {name: ("x", np.asarray(getattr(self, name), dtype=float), info(name, INFO))
-                for name in ("thickness", "theory", "alpha_wall", "alpha_max",
-                             "tension_wall", "tension")}  # fmt: skip
+                for name in names if name != "theory" or self.history == "release"}  # fmt: skip
         coords = {"x": ("x", self.x, info("x", INFO))}
         summary = self.summary()
         if cracks is not None:
@@ -173,13 +177,17 @@ class Deposit:
 
         k = self.run.reached - 1
         run = self.run.summary()
-        return clean({"history": "release", "status": run["status"], "regime": self.regime,
+        if self.history == "release":
+            reference = {"lubrication": {"status": self.theory_status, **self.comparison()}}
+        else:
+            reference = {"far_field": self.far_field}
+        return clean({"history": self.history, "status": run["status"], "regime": self.regime,
                       "unresolved": run["unresolved"], "t_reached": run["t_reached"],
                       "yield_thickness": shear_yield_stress(self.yield_) / self.g_x,
                       "forcing_ratio": self.g_x * self.h0 / self.yield_,
                       "final_speed": float(self.run.max_speed[k]),
                       "front_creep": _creep(self.fronts, self.run.times, self.length),
-                      "lubrication": {"status": self.theory_status, **self.comparison()},
+                      **reference,
                       "memory": self.memory(), "switch_off": self.switch_off,
                       "run": {n: run[n] for n in ("cells", "particles", "steps", "area_drift",
                                                   "max_j_error", "energy_residual",
@@ -336,10 +344,6 @@ def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: 
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
                     samples=samples, committed=True)  # fmt: skip
     k = run.reached - 1
-    edges = np.concatenate([run.bins, [run.bins[-1] + run.dx]])
-    b = tuple(run.fields[n][k] for n in ("bxx", "bzz", "bxz"))
-    area = h * length / run.x[0].size
-    fields = along_x(run.x[k], run.z[k], b, edges, run.dx, area)
     centres = run.bins + 0.5 * run.dx
     x, h0 = rectangle(length, h, THEORY_CELL * h, reach)
     theory_run = spread(ShallowLayer(g_x, g_z, yield_, slip), x, h0, run.times[1:])
@@ -347,19 +351,210 @@ def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: 
         theory = np.interp(centres, x, theory_run.h[k - 1])
     else:  # the theory stopped before it (it says why), or the run never moved
         theory = np.full(len(centres), np.nan)
+    return _deposit(run, h, length, yield_, g_x, theory=theory,
+                    theory_status=theory_run.status)
+
+
+def _deposit(run, h: float, length: float, yield_: float, g_x: float, **more) -> Deposit:
+    """The deposit of a 2-D run on the incline whose paste started as the label rectangle
+    ``length`` long and ``h`` thick: its fields along x at the last sample, its front's
+    history and regime, and the switch-off at the same forcing."""
+    k = run.reached - 1
+    edges = np.concatenate([run.bins, [run.bins[-1] + run.dx]])
+    there = np.isfinite(run.x[k])  # a supply's cut took labels away
+    b = tuple(run.fields[n][k][there] for n in ("bxx", "bzz", "bxz"))
+    area = h * length / run.x[0].size
+    fields = along_x(run.x[k][there], run.z[k][there], b, edges, run.dx, area)
     fronts = np.array([float(np.nanmax(run.x[j])) for j in range(k + 1)])
     if run.status != "ok":
         regime = run.status
     else:
         creep = _creep(fronts, run.times, length)
         regime = "frozen" if creep < FROZEN else "moving"  # NaN: not known, moving
-    return Deposit(run=run, h0=h, length=length, yield_=yield_, g_x=g_x, x=centres,
+    more.setdefault("theory", np.full(len(run.bins), np.nan))
+    more.setdefault("theory_status", "none")
+    return Deposit(run=run, h0=h, length=length, yield_=yield_, g_x=g_x,
+                   x=run.bins + 0.5 * run.dx,
                    thickness=np.where(run.surface[k] > 0, run.surface[k], np.nan),
                    alpha_wall=fields["alpha_wall"], alpha_max=fields["alpha_max"],
                    tension_wall=fields["tension_wall"], tension=fields["tension"],
-                   theory=theory, theory_status=theory_run.status, fronts=fronts,
-                   switch_off=switch_off(h, g_x * h, yield_), regime=regime,
-                   columns={n: fields[n] for n in ("rows", "count", "z")})  # fmt: skip
+                   fronts=fronts, switch_off=switch_off(h, g_x * h, yield_), regime=regime,
+                   columns={n: fields[n] for n in ("rows", "count", "z")}, **more)  # fmt: skip
+
+
+#: the far field of a supply-fed layer before the cut: from FAR[0] H to FAR[1] H past the
+#: gate (beyond the paste that was at the gate at t = 0, which the supply's start shears
+#: and which creeps along the wall some 4 H by t = 100), at least 4 H behind the paste
+#: of the layer's front at t = 0; once frozen, from DRAINED[0] H to DRAINED[1] H past
+#: the deposit's tail
+FAR, DRAINED = (6.0, 10.0), (2.0, 6.0)
+#: the supply's cut, by default: once the layer has sheared STEADY_STRAIN at its wall's
+#: steady rate (the uniform layer started from rest is then steady: Fig. E's column
+#: within 0.06 % of its steady wall alpha at t = 100, 43 / its rate 0.43), on a multiple
+#: of CUT_STEP; the run to 10 t_cut, and the supply's ramp from rest over 0.3 t_cut
+#: (the uniform layer's own start: its wall's alpha within 3 % of steady at t = 30)
+STEADY_STRAIN, CUT_STEP, RUN_CUTS, RAMP = 43.0, 10.0, 10, 0.3
+#: the grid resolves the wall's alpha when the periodic 2-D layer on it is within this of
+#: the column (it needs some 30 cells: 14 % low on 8, 3 % on 16)
+WALL_RESOLVED = 0.01
+
+
+def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
+               yield_: float = 0.3, *, length: float = 70.0, t_cut: float | None = None,
+               kappa: float = 800.0, t_end: float | None = None, cells: int = 16,
+               samples: int = 100, reach: float = 150.0) -> Deposit:  # fmt: skip
+    """A layer fed at its upstream end, its supply cut, drained and frozen (see the module
+    docstring); the defaults are the command's (natmetric.scenes.drying.params.SUPPLY):
+    the Fig. E material, sigma_Y/S = 0.3 at the forcing ratio rho G_x H/sigma_Y = 2.
+
+    The layer, H thick, starts at rest: a reservoir upstream of a gate, then ``length``
+    of layer.  Until ``t_cut`` the reservoir's grid nodes move at the steady uniform
+    layer's velocity profile u(z) under the same G_x (the model's flow curve,
+    natmetric.studies.lubrication.ShallowLayer.profile), brought up from rest over
+    RAMP t_cut: paste leaves it at the steady flux, and the layer downstream starts up under
+    gravity as the uniform layer does.
+    At ``t_cut`` the reservoir's paste is taken away (natmetric.studies.plane.Inflow):
+    the upstream end is a free end, and the layer drains and freezes.  The reservoir is
+    1.1 u(H) t_cut + 2 H long, so that its top has not reached the gate by then.
+
+    Parameters
+    ----------
+    h : float
+        The layer's thickness H (l0).
+    gravity, angle : float
+        rho g (S/l0) and the incline's angle theta (rad); the forcing rho G_x H lies
+        between the yield stress and STRESS_LIMIT S.
+    yield_, kappa : float
+        sigma_Y/S and the bulk modulus (S).
+    length : float
+        The layer downstream of the gate at t = 0 (l0).
+    t_cut, t_end : float, optional
+        When the supply is cut (a multiple of t_end/samples; default STEADY_STRAIN over
+        the steady wall's shear rate, rounded up to CUT_STEP: 100 for the defaults) and
+        the end (default RUN_CUTS t_cut), tau0.
+    cells, samples : int
+        Grid cells across H; output times.
+    reach : float
+        How far (l0) the grid extends down the slope beyond the layer's front at t = 0.
+    """
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.lubrication import STRESS_LIMIT, ShallowLayer
+    from natmetric.studies.plane import Inflow, run_plane
+
+    check_number("yield", yield_, "(0, 1)", "sigma_Y/S")
+    check_number("h", h, "(0, 100]", "l0")
+    check_number("length", length, f"[{(FAR[1] + 4) * h:g}, 1e4]", "l0",
+                 why=f"the far field, {FAR[1]:g} H past the gate, 4 H behind the front")
+    g_x, g_z = gravity * math.sin(angle), gravity * math.cos(angle)
+    tau_y = shear_yield_stress(yield_)
+    if not tau_y < g_x * h < STRESS_LIMIT:
+        raise NatmetricInputError(f"the layer's wall stress rho G_x H = {g_x * h:g} S must lie "
+                                  f"between its yield stress {tau_y:.4g} S and {STRESS_LIMIT} "
+                                  "S (else it does not flow, or runs away)",
+                                  ("gravity", "angle", "h"))  # fmt: skip
+    t_cut, t_end = supply_times(g_x * h, yield_, t_cut, t_end)
+    profile = fed_profile(ShallowLayer(g_x, g_z, yield_), h, kappa)
+    top = float(profile(np.array([h]))[0])
+    gate = 1.1 * top * t_cut + 2.0 * h
+    sc = declared("incline")
+    vals = sc.values({"h": h, "length": gate + length, "gravity": gravity, "angle": angle,
+                      "yield": yield_, "kappa": kappa, "slip": 0.0, "t_end": t_end})  # fmt: skip
+    reach = check_number("reach", reach, "(0, 1e4]", "l0")
+    run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
+                    samples=samples, committed=True,
+                    inflow=Inflow(gate=gate, t_cut=t_cut, ramp=RAMP * t_cut,
+                                  profile=profile))  # fmt: skip
+    dep = _deposit(run, h, gate + length, yield_, g_x, history="supply-cut")
+    dep.far_field = far_field(dep, gate, t_cut, kappa)
+    return dep
+
+
+def fed_profile(layer, h: float, kappa: float, points: int = 4001):
+    """u(z) of the steady uniform layer of the 2-D solver's weakly compressible paste (its
+    bulk modulus ``kappa``) at the heights z it takes under its weight.  At the height Z
+    it would have at rest, the paste above weighs rho (H - Z): the shear stress is
+    G_x (H - Z), the pressure rho g_z (H - Z), and J = 1 - rho g_z (H - Z)/kappa; the
+    state b carries the Kirchhoff stress J sigma (natmetric.numerics.mpm), so the paste
+    shears at the rate r(J G_x (H - Z)) (the model's flow curve,
+    natmetric.studies.plane.steady_shear_rate) over its compressed height, dz = J dZ.
+    So the paste the supply moves leaves it as the steady layer of the solver's own
+    paste: its wall's alpha is -log sqrt(1 - (J G_x H)^2), below the incompressible
+    column's by some 4 s^2/(1 - s^2) rho g_z H/kappa (``layer``'s ShallowLayer.profile
+    without slip as kappa grows: 0.5 % for the defaults)."""
+    from natmetric.studies.plane import steady_shear_rate
+
+    big_z = np.linspace(0.0, h, points)
+    j = 1.0 - layer.g_z * (h - big_z) / kappa
+    dz = np.diff(big_z)
+    z = np.concatenate([[0.0], np.cumsum(0.5 * (j[1:] + j[:-1]) * dz)])
+    rate = steady_shear_rate(j * layer.g_x * (h - big_z), layer.yield_) * j  # du/dZ
+    u = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * dz)])
+    return lambda heights: np.interp(heights, z, u)
+
+
+def supply_times(forcing: float, yield_: float, t_cut: float | None = None,
+                 t_end: float | None = None) -> tuple[float, float]:
+    """(t_cut, t_end) of a supply-fed layer under ``forcing`` = rho G_x H (S), checked;
+    the defaults from its steady wall's shear rate (see STEADY_STRAIN)."""
+    from natmetric.studies.plane import steady_shear_rate
+
+    if t_cut is None:
+        rate = float(steady_shear_rate(forcing, yield_))
+        t_cut = CUT_STEP * math.ceil(STEADY_STRAIN / rate / CUT_STEP)
+    t_end = RUN_CUTS * t_cut if t_end is None else t_end
+    check_number("t_end", t_end, "> 0", "tau0")
+    t_cut = check_number("t_cut", t_cut, f"(0, {t_end:g})", "tau0", why="before t_end")
+    return t_cut, t_end
+
+
+def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
+    """The supply-fed layer far from its ends: before the cut (the sample at t_cut), the
+    alpha at the wall (natmetric.studies.plane.wall_value) and the thickness from FAR[0]
+    H to FAR[1] H past the gate, against the steady uniform layer at the same forcing
+    (-log sqrt(1 - s_w^2), s_w = rho G_x H), the registered ``slope`` column started up
+    the same way (forced from rest, at t_cut) and the periodic 2-D layer (``layer2d``) on
+    the same grid (``grid_resolves_wall`` when that is within WALL_RESOLVED of the
+    column); once frozen, the mean thickness from FAR[0] H to FAR[1] H past the
+    deposit's tail (DRAINED) against the yield thickness H_f = tau_Y/(rho G_x)."""
+    from natmetric.declaration.registry import declared
+    from natmetric.studies.plane import run_plane, wall_value, wall_values
+    from natmetric.studies.run import run as run_column
+
+    r, h = dep.run, dep.h0
+    cut = int(np.argmin(np.abs(r.times - t_cut)))
+    out: dict = {"gate": gate, "t_cut": t_cut}
+    if r.reached <= cut:
+        return out
+    lo, hi = gate + FAR[0] * h, gate + FAR[1] * h
+    where = (r.x[cut] >= lo) & (r.x[cut] < hi)
+    alpha = wall_value(r.z[cut], -np.log(r.fields["bzz"][cut]), where)
+    s_w = dep.g_x * h
+    steady = -0.5 * math.log(1.0 - s_w * s_w)
+    column = run_column(declared("slope"), {"h": h, "forcing": s_w, "yield": dep.yield_,
+                                            "t_star": 2 * t_cut}, t_end=t_cut, cells=40,
+                        committed=True)  # fmt: skip
+    col = float(column.samples[-1, column.fields.index("alpha"), 0])
+    sc = declared("layer2d")
+    vals = sc.values({"h": h, "width": h / r.cells * 8, "forcing": s_w, "yield": dep.yield_,
+                      "t_star": 2 * t_cut, "kappa": kappa, "t_end": t_cut})  # fmt: skip
+    periodic = run_plane(sc, vals, t_cut, cells=r.cells, samples=2, committed=True)
+    plane = float(wall_values(periodic.z, -np.log(periodic.fields["bzz"]))[-1])
+    surf = r.surface[cut][(r.bins >= lo) & (r.bins + r.dx <= hi)]
+    out.update({"window": [lo, hi], "alpha_wall": alpha, "alpha_wall_steady": steady,
+                "alpha_wall_column": col, "alpha_wall_layer2d": plane,
+                "alpha_wall_error": alpha / col - 1, "alpha_wall_layer2d_error": alpha / plane - 1,
+                "layer2d_error": plane / col - 1,
+                "grid_resolves_wall": bool(abs(plane / col - 1) <= WALL_RESOLVED),
+                "thickness": float(np.mean(surf)),
+                "thickness_error": float(np.mean(surf)) / h - 1})  # fmt: skip
+    tail, _ = dep.extent
+    inside = (dep.x >= tail + DRAINED[0] * h) & (dep.x <= tail + DRAINED[1] * h)
+    frozen = float(np.nanmean(dep.thickness[inside])) if inside.any() else math.nan
+    h_f = shear_yield_stress(dep.yield_) / dep.g_x
+    out.update({"frozen_window": [tail + DRAINED[0] * h, tail + DRAINED[1] * h],
+                "frozen_thickness": frozen, "yield_thickness": h_f,
+                "frozen_thickness_error": frozen / h_f - 1})  # fmt: skip
+    return out
 
 
 #: long_name and model unit of a deposit's variables (natmetric.studies.dataset.info)

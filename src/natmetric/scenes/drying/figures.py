@@ -75,7 +75,8 @@ def onset(result, ax=None):
 
 def deposit(dep, cracks=None, ax=None):
     """A deposit along x: its shape coloured by the residual tension, the shallow-layer
-    theory's thickness dashed and, with ``cracks`` (natmetric.scenes.drying.deposit.
+    theory's thickness dashed (a release) or the yield thickness H_f dotted (a supply
+    cut) and, with ``cracks`` (natmetric.scenes.drying.deposit.
     DepositCracks), each dried column's crack normal drawn above the surface (a
     horizontal bar: normal x, cracks across the flow; a vertical one: normal y; a circle:
     isotropic), the first crack starred; below it, the residual alpha (largest over the
@@ -96,12 +97,18 @@ def deposit(dep, cracks=None, ax=None):
              for xi, hi in zip(x[inside], h[inside], strict=True)]  # fmt: skip
     top.add_collection(PolyCollection(boxes, array=tension[inside], cmap=cmap, norm=norm,
                                       edgecolors="none"))  # fmt: skip
-    top.plot(x, dep.theory, color="k", lw=0.9, ls="--", label="shallow-layer theory")
-    cmp = dep.comparison()
-    tail, front = cmp["tail"], cmp["front"]
-    if np.isfinite(cmp["tail_theory"]) and np.isfinite(cmp["front_theory"]):
-        # room for the theory's deposit too
-        tail, front = min(tail, cmp["tail_theory"]), max(front, cmp["front_theory"])
+    tail, front = dep.extent
+    ceiling = float(h.max())
+    if dep.history == "release":
+        top.plot(x, dep.theory, color="k", lw=0.9, ls="--", label="shallow-layer theory")
+        cmp = dep.comparison()
+        if np.isfinite(cmp["tail_theory"]) and np.isfinite(cmp["front_theory"]):
+            # room for the theory's deposit too
+            tail, front = min(tail, cmp["tail_theory"]), max(front, cmp["front_theory"])
+            ceiling = max(ceiling, float(np.nanmax(dep.theory)))
+    else:
+        top.axhline(dep.far_field["yield_thickness"], color="k", lw=0.9, ls=":",
+                    label=r"yield thickness $H_f = \tau_Y/(\rho G_x)$")  # fmt: skip
     if cracks is not None and len(cracks.x):
         lift = 0.12 * float(h.max())
         for xc, r in zip(cracks.x, cracks.results, strict=True):
@@ -118,12 +125,13 @@ def deposit(dep, cracks=None, ax=None):
                      ms=9, label="first crack")  # fmt: skip
     pad = 0.05 * (front - tail) if np.isfinite(front - tail) else 1.0
     top.set_xlim(tail - pad, front + pad)
-    top.set_ylim(0, 1.5 * max(float(h.max()), float(np.nanmax(dep.theory))))
+    top.set_ylim(0, 1.5 * ceiling)
     top.set_ylabel(r"thickness $h$ [$l_0$]")
     fig.colorbar(top.collections[0], ax=top, label="residual tension [S]")
     top.legend(fontsize=7, loc="upper right")
-    top.set_title(f"release: {dep.regime}; crack normals (bar along x: cracks across the "
-                  "flow)" if cracks is not None else f"release: {dep.regime}", fontsize=8)
+    top.set_title(f"{dep.history}: {dep.regime}; crack normals (bar along x: cracks across "
+                  "the flow)" if cracks is not None else f"{dep.history}: {dep.regime}",
+                  fontsize=8)  # fmt: skip
     low.plot(x, dep.alpha_max, color=cmap(0.1), label=r"residual $\alpha$, largest in depth")
     low.plot(x, dep.alpha_wall, color=cmap(0.6), label=r"residual $\alpha$ at the wall")
     off = dep.switch_off.get("alpha_max")

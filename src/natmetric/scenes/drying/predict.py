@@ -3,15 +3,17 @@
 A fit (S, sigma_Y, eta_p with their uncertainties: a fit file, as ``natmetric fit``
 writes it, read by :func:`natmetric.studies.units.read_fit`) and an experiment in SI
 units (a layer of thickness H and density rho, on a slope of angle theta or shaken
-horizontally at amplitude A and frequency f for a time T*, then dried at a rate R
-with a tensile strength sigma_c) become the model's case in the units of section IV D:
+horizontally at amplitude A and frequency f for a time T*, or fed down the slope for a
+time T* and its supply cut, then dried at a rate R with a tensile strength sigma_c)
+become the model's case in the units of section IV D:
 
     tau0 = eta_p/S,  l0 = eta_p/sqrt(rho S),  h = H/l0,  T*/tau0,
     slope: rho G_x H/S with G_x = g sin(theta);  shaking: rho A omega^2 H/S, omega tau0,
     drying: R tau0 and sigma_c/S.
 
-:func:`predict` runs the history and the drying (:func:`natmetric.scenes.drying.history.crack`)
-at the fitted values, and again for parameters drawn from the fit's uncertainties
+:func:`predict` runs the history and the drying (:func:`natmetric.scenes.drying.history.crack`;
+for the supply cut, the 2-D deposit of :func:`natmetric.scenes.drying.deposit.supply_cut`
+dried x by x) at the fitted values, and again for parameters drawn from the fit's uncertainties
 (log-normal, with the fit's correlations), so that the regime, the residual
 tension and the crack orientation come with how sure they are.  A fit with a parameter
 the data do not determine (unidentified, held by a bound or at the model's ceiling) is
@@ -41,9 +43,10 @@ G = 9.80665  # m/s^2
 class Experiment:
     """A layer's history and drying in SI units (see the module docstring).
 
-    ``history`` is "slope" (``angle`` in degrees, required) or "shake" (``amplitude`` in
-    m and ``frequency`` in Hz, both required); ``duration`` is T* in s (the flow or the
-    shaking), after which the layer rests as long again; ``dry_rate`` in 1/s and
+    ``history`` is "slope" (``angle`` in degrees, required), "shake" (``amplitude`` in
+    m and ``frequency`` in Hz, both required) or "supply-cut" (``angle``, required);
+    ``duration`` is T* in s (the flow or the shaking, after which the layer rests as long
+    again; the supply, after which the layer drains and freezes); ``dry_rate`` in 1/s and
     ``strength`` in Pa (both optional: without them no drying is predicted).  A value
     the history does not use (an angle for a shaken layer) is refused by name."""
 
@@ -58,25 +61,27 @@ class Experiment:
     strength: float | None = None
 
     def __post_init__(self) -> None:
-        if self.history not in ("slope", "shake"):
+        if self.history not in HISTORIES:
             raise NatmetricInputError(
-                f"history must be slope or shake, got {self.history!r}", ("history",)
+                f"history must be one of {', '.join(HISTORIES)}, got {self.history!r}",
+                ("history",),
             )
         for name in ("thickness", "density", "duration"):
             _positive(name, getattr(self, name), "(SI units)")
         uses = {"slope": {"angle": "degrees, in (0, 90)"},
-                "shake": {"amplitude": "m, > 0", "frequency": "Hz, > 0"}}  # fmt: skip
+                "shake": {"amplitude": "m, > 0", "frequency": "Hz, > 0"},
+                "supply-cut": {"angle": "degrees, in (0, 90)"}}  # fmt: skip
         for name in ("angle", "amplitude", "frequency"):
             v = getattr(self, name)
             if name not in uses[self.history]:
                 if v is not None:
-                    other = "shake" if self.history == "slope" else "slope"
+                    other = " or ".join(h for h in HISTORIES if name in uses[h])
                     raise NatmetricInputError(f"{name} applies to the {other} history, not to "
                                               f"the {self.history} one", (name,))  # fmt: skip
             elif v is None:
                 raise NatmetricInputError(f"{name} is required for the {self.history} history "
                                           f"({uses[self.history][name]})", (name,))  # fmt: skip
-        if self.history == "slope":
+        if self.history != "shake":
             _positive("angle", self.angle, "degrees")
             if not self.angle < 90:
                 raise NatmetricInputError(f"angle must be in (0, 90) degrees, got {self.angle}",
@@ -90,6 +95,14 @@ class Experiment:
         if self.dry_rate is not None:
             _positive("dry_rate", self.dry_rate, "(1/s)")
             _positive("strength", self.strength, "(Pa)")
+
+
+#: the experiments predict knows
+HISTORIES = ("slope", "shake", "supply-cut")
+#: grid cells across a fed layer: a prediction in minutes per material, the deposit's
+#: memory within some 10 % of the 16 cells' (its far field then says the wall is not
+#: resolved: 25 % low)
+FED_CELLS = 8
 
 
 def _positive(name: str, v, unit: str) -> None:
@@ -117,7 +130,53 @@ def case_of(material: Material, exp: Experiment):
     return case, drying
 
 
+def _fed(material: Material, exp: Experiment) -> dict:
+    """The supply cut in the model's units: the layer h = H/l0 fed down the slope (rho g
+    l0/S at theta) for T*/tau0, or for the time the model's layer takes to become steady
+    where that is shorter (natmetric.scenes.drying.deposit.supply_times: a longer supply
+    makes a longer deposit with the same far field, at a cost that grows as its square);
+    its deposit's residual tension and, with a drying, its cracks along x."""
+    from natmetric.scenes.drying.deposit import dry_deposit, supply_cut, supply_times
+    from natmetric.studies.lubrication import STRESS_LIMIT
+    from natmetric.studies.plane import shear_yield_stress
+
+    S, rho, tau0 = material.S, exp.density, material.tau0
+    l0 = material.eta_p / math.sqrt(rho * S)
+    theta = math.radians(exp.angle)
+    gravity = rho * G * l0 / S
+    h = exp.thickness / l0
+    forcing = gravity * math.sin(theta) * h
+    flows = shear_yield_stress(material.yield_) < forcing < STRESS_LIMIT
+    steady = supply_times(forcing, material.yield_)[0] if flows else math.inf
+    t_cut = min(exp.duration / tau0, steady)  # supply_cut refuses a layer that cannot flow
+    dep = supply_cut(h, gravity, theta, material.yield_, t_cut=t_cut, cells=FED_CELLS)
+    s = dep.summary()
+    out = {"h": h, "forcing": forcing, "yield": material.yield_, "t_cut": t_cut,
+           "t_cut_s": t_cut * tau0, "status": s["status"], "regime": s["regime"]}  # fmt: skip
+    mem = s["memory"]
+    tension = mem["tension"] or {}
+    out.update({"residual_tension_Pa": tension["max"] * S if tension else None,
+                "residual_tension_mean_Pa": tension["mean"] * S if tension else None,
+                "alpha_max_mean": (mem["alpha_max"] or {}).get("mean"),
+                "far_field_resolved": s["far_field"].get("grid_resolves_wall"),
+                "deposit_m": [v * l0 for v in dep.extent]})  # fmt: skip
+    if exp.dry_rate is None or dep.regime != "frozen":
+        return out
+    drying = DryingCase(dry_rate=exp.dry_rate * tau0, strength=exp.strength / S,
+                        yield_=material.yield_)  # fmt: skip
+    c = dry_deposit(dep, drying).summary()
+    normals = c["crack_normals"]
+    return {**out, "crack_normal": max(normals, key=normals.get) if normals else None,
+            "crack_normals": normals,
+            "first_crack_m": c["first_crack_x"] * l0 if c["first_crack_x"] is not None
+            else None, "first_crack_normal": c["first_crack_normal"],
+            "onset_time_s": c["first_t_onset"] * tau0 if c["first_t_onset"] is not None
+            else None}  # fmt: skip
+
+
 def _one(material: Material, exp: Experiment) -> dict:
+    if exp.history == "supply-cut":
+        return _fed(material, exp)
     case, drying = case_of(material, exp)
     out = {"h": case.h, "forcing": case.forcing, "yield": case.yield_, "t_star": case.t_star,
            "omega": case.omega, "regime": "shaken" if case.omega else case.regime}  # fmt: skip
@@ -208,7 +267,8 @@ def samples(fit, n: int, seed: int = 2024, vary_held: bool = False) -> list[Mate
 
 
 CATEGORIES = ("regime", "status", "crack_regime", "crack_normal")
-VALUES = ("residual_tension_Pa", "anisotropy_Pa", "tension_ratio", "onset_time_s")
+VALUES = ("residual_tension_Pa", "anisotropy_Pa", "tension_ratio", "onset_time_s",
+          "residual_tension_mean_Pa", "alpha_max_mean")
 
 
 def _safe(material: Material, exp: Experiment) -> dict:

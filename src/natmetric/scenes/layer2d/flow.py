@@ -7,7 +7,8 @@ the paper's observables of Fig. E: alpha = -log b_zz at the wall while forced
 (the mean over T*/2 to 3T*/4), the largest residual alpha at t_end, and the
 height of the yield surface at 3T*/4 (where Eps first falls below Y^2 going up
 from the wall).  The 2-D layer's wall value is the quadratic through its third to
-eighth rows of material points, at z = 0 (WALL_ROWS); its uniformity in xi is the
+eighth rows of material points, at z = 0
+(natmetric.studies.plane.WALL_ROWS); its uniformity in xi is the
 largest spread of alpha across the label columns.
 """
 
@@ -61,26 +62,6 @@ def incline_forcing(gravity: float, angle: float, h: float) -> float:
     return gravity * math.sin(angle) * h
 
 
-#: the rows of material points whose quadratic gives the wall value: the third to the
-#: eighth (grid cells 2 to 4).  The first cell's points sit between the wall's condition,
-#: imposed midway between their row of nodes and the ghost row, and the rest of the
-#: layer; their alpha carries the wall's first-order error (2-3 % low at 30-45 cells)
-#: and is left out.
-WALL_ROWS = slice(2, 8)
-
-
-def wall_values(z: np.ndarray, field: np.ndarray) -> np.ndarray:
-    """The field at z = 0 at each sample: the least-squares quadratic through the means
-    over xi of its WALL_ROWS rows of material points, at z = 0."""
-    out = np.full(z.shape[0], np.nan)
-    for k in range(z.shape[0]):
-        zz = z[k, :, WALL_ROWS].mean(axis=0)
-        ff = field[k, :, WALL_ROWS].mean(axis=0)
-        if np.isfinite(zz).all() and np.isfinite(ff).all():
-            out[k] = np.polyval(np.polyfit(zz, ff, 2), 0.0)
-    return out
-
-
 def _yield_height(zeta: np.ndarray, eps: np.ndarray, yield_: float) -> float:
     """The lowest height above which Eps <= Y^2 (the yield surface), interpolated."""
     above = np.nonzero(eps <= yield_ * yield_)[0]
@@ -100,7 +81,7 @@ def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
     """The layer on ``columns`` label columns of ``cells`` cells across H, and the column."""
     from natmetric.declaration.registry import declared
     from natmetric.params import check_number
-    from natmetric.studies.plane import run_plane
+    from natmetric.studies.plane import run_plane, wall_values
     from natmetric.studies.run import run
 
     columns = int(check_number("columns", columns, "[1, 1000]", "", integer=True))
