@@ -75,7 +75,7 @@ REFUSED = {
     "supply-cut t_cut": (["deposit", "--history", "supply-cut", "--t-cut", "600", "--t-end",
                           "500"], "--t-cut"),
     "supply-cut t_cut off the samples": (["deposit", "--history", "supply-cut", "--t-cut",
-                                          "15"], "--t-cut"),
+                                          "15", "--t-end", "1000"], "--t-cut"),
     "supply-cut length": (["deposit", "--history", "supply-cut", "--length", "5"], "length"),
     "supply-cut forcing": (["deposit", "--history", "supply-cut", "--gravity", "0.1"],
                            "wall stress"),

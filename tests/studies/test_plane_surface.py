@@ -55,6 +55,35 @@ def test_a_free_left_face_sheared_down_the_slope_gives_the_surface_over_it():
     assert (with_left >= without).all()  # the sides only raise the surface
 
 
+def test_a_top_label_folded_under_the_paste_does_not_pull_the_surface_down():
+    x, z = _slab()
+    bins = np.arange(0.0, 4.0, 0.25)
+    whole = free_surface(x, z, bins, 0.25)
+    x[4, 1], z[4, 1] = 1.3, 0.05  # a top-row label overrun, at the wall beneath the paste
+    x[4, 0] = 1.3  # the row below it there too
+    h = free_surface(x, z, bins, 0.25)
+    assert h[5] >= 0.25  # the bin keeps the top of its paste, not the folded label's 0.05
+    assert h == pytest.approx(np.where(np.arange(len(bins)) == 5, h, whole))
+
+
+def test_where_a_cut_took_labels_away_the_left_face_is_each_rows_first_label_left():
+    x, z = _slab()
+    x += 1.0
+    x[0, :] = [1.1, 1.5]
+    face = free_surface(x, z, np.arange(0.0, 5.0, 0.25), 0.25, left=True)
+    # the same paste behind two label columns the cut took away: the same surface
+    cut_x, cut_z = np.vstack([np.full((2, 2), np.nan), x]), np.vstack([np.full((2, 2), np.nan), z])
+    assert free_surface(cut_x, cut_z, np.arange(0.0, 5.0, 0.25), 0.25, left=True) == \
+        pytest.approx(face)  # fmt: skip
+    # a row's labels taken further than another's: its own first label is the face
+    cut_x[2, 0] = cut_z[2, 0] = np.nan  # the wall row now starts at the next column, 1.5
+    h = free_surface(cut_x, cut_z, np.arange(0.0, 5.0, 0.25), 0.25, left=True)
+    assert (h[:5] == 0).all() and (face[3:5] > 0).all()  # nothing left upstream of 1.25
+    # the wall row's first label, now at 1.5, puts its face point at 1.3 (half its spacing
+    # ahead), 0.25 high; the top row's corner lost its point below: no edge there
+    assert h[5] == pytest.approx(0.25) and h[8:] == pytest.approx(face[8:])
+
+
 def test_paste_in_one_piece_is_not_torn_and_a_gap_of_three_cells_tears_it():
     x, z = _slab(29)  # columns 0.1 apart, rows 0.5 apart: every cell of 0.5 holds points
     assert pieces(x, z, 0.5).max() == 0

@@ -706,16 +706,32 @@ def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float, *
     sides) is bridged first and the sides raise it only: a face folded under the deposit
     (the foot of a slumped block, its corner) does not pull the surface down to itself,
     and the face of a tail sheared down the slope (the top running ahead of the paste at
-    the wall) gives the surface over it."""
+    the wall) gives the surface over it; where a supply's cut took labels away (NaN),
+    the left side is each row's first label still there.  No bin of the surface lies
+    below its highest material point (a top-row label folded under the paste does not
+    pull it down)."""
     centres = bins + 0.5 * width
     if x.shape[0] == 1:  # one label column: its top alone
         h = _bridged(_highest(*top_edge(x, z), bins, width), centres)
         return np.where(np.isfinite(h), h, 0.0)
     first = 1 if left else 0
     h = _bridged(_highest(*top_edge(x[first:-1], z[first:-1]), bins, width), centres)
-    for side, inner in [(-1, -2)] + ([(0, 1)] if left else []):
-        sx = x[side, :] + 0.5 * (x[side, :] - x[inner, :])
-        sz = np.append(z[side, :-1], top_edge(x[[side]], z[[side]])[1])  # the corner: its edge
+    rows = np.arange(x.shape[1])
+    last = np.full(x.shape[1], x.shape[0] - 1)
+    # the left side: each row's first label still there (a supply's cut takes labels away)
+    ends = [(last, last - 1)]
+    if left:
+        alive = np.argmax(np.isfinite(x), axis=0)
+        ends.append((alive, np.minimum(alive + 1, x.shape[0] - 1)))
+    for side, inner in ends:
+        sx = x[side, rows] + 0.5 * (x[side, rows] - x[inner, rows])
+        top = side[-1]  # the corner: its edge
+        corner = z[top, -1] + 0.5 * (z[top, -1] - z[top, -2]) if z.shape[1] > 1 else z[top, -1]
+        sz = np.append(z[side[:-1], rows[:-1]], corner)
         h = np.maximum(h, _highest(sx, sz, bins, width))
+    # no lower than the highest material point of a bin: a top-row label folded under the
+    # paste (a front overturned and overrun) does not pull the surface down to itself
+    h = np.where(np.isfinite(h), np.maximum(h, _highest(np.ravel(x), np.ravel(z), bins, width)),
+                 h)  # fmt: skip
     h = _bridged(h, centres)
     return np.where(np.isfinite(h), h, 0.0)

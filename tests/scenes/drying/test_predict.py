@@ -158,7 +158,8 @@ def test_a_fed_paste_is_predicted_from_its_2d_deposit_dried_x_by_x(monkeypatch):
     import functools
     import math
 
-    from natmetric.scenes.drying import deposit, predict as module
+    from natmetric.scenes.drying import deposit
+    from natmetric.scenes.drying import predict as module
 
     monkeypatch.setattr(module, "FED_CELLS", 4)
     monkeypatch.setattr(deposit, "supply_cut",

@@ -113,6 +113,9 @@ def cmd_predict(args: argparse.Namespace) -> int:
                      strength=args.strength)  # fmt: skip
     if args.samples is None:
         args.samples = 0 if args.history == "supply-cut" else 16
+    if args.accept_unidentified and args.samples == 0:
+        raise NatmetricInputError("--accept-unidentified draws the parameters the data do "
+                                  "not determine: give --samples N >= 1", ("samples",))
     result = predict(read_material(args.fit), exp, n_samples=args.samples,
                      accept_unidentified=args.accept_unidentified)  # fmt: skip
     if args.json:
@@ -278,7 +281,7 @@ def add_commands(sub) -> None:
                     help="grid cells across the thickness, in [4, 256] (default: "
                          f"{', '.join(runs[0])}; 4 runs a release 6 times faster, its "
                          "deposit under 2 cells thick; 8 a supply cut 8 times faster, its "
-                         "wall's alpha then 25 %% low, and 30 resolve that to 1 %%)")  # fmt: skip
+                         "wall's alpha then 25 %% low at kappa = 800 S)")  # fmt: skip
     dp.add_argument("--samples", type=int, default=None,
                     help=f"output times, in [2, 100000] (default: {', '.join(runs[1])})")
     dp.add_argument("--reach", type=float, default=None,

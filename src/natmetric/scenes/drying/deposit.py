@@ -173,6 +173,8 @@ class Deposit:
         def clean(v):
             if isinstance(v, dict):
                 return {k: clean(w) for k, w in v.items()}
+            if isinstance(v, list):
+                return [clean(w) for w in v]
             return finite_or_none(v) if isinstance(v, float) else v
 
         k = self.run.reached - 1
@@ -395,7 +397,8 @@ FAR, DRAINED = (6.0, 10.0), (2.0, 6.0)
 #: (the uniform layer's own start: its wall's alpha within 3 % of steady at t = 30)
 STEADY_STRAIN, CUT_STEP, RUN_CUTS, RAMP = 43.0, 10.0, 10, 0.3
 #: the grid resolves the wall's alpha when the periodic 2-D layer on it is within this of
-#: the column (it needs some 30 cells: 14 % low on 8, 3 % on 16)
+#: the column (Fig. E's layer needs some 30 cells: 14 % low on 8 at kappa = 200 S, 3 %
+#: on 16, 0.003 % on 30; at 800 S, 25 %, 9 % and 2 %)
 WALL_RESOLVED = 0.01
 
 
@@ -410,8 +413,8 @@ def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
     The layer, H thick, starts at rest: a reservoir upstream of a gate, then ``length``
     of layer.  Until ``t_cut`` the reservoir's grid nodes move at the steady uniform
     layer's velocity profile u(z) under the same G_x (the model's flow curve,
-    natmetric.studies.lubrication.ShallowLayer.profile), brought up from rest over
-    RAMP t_cut: paste leaves it at the steady flux, and the layer downstream starts up under
+    :func:`fed_profile`: the solver's weakly compressed paste), brought up from rest
+    over RAMP t_cut: paste leaves it at the steady flux, and the layer downstream starts up under
     gravity as the uniform layer does.
     At ``t_cut`` the reservoir's paste is taken away (natmetric.studies.plane.Inflow):
     the upstream end is a free end, and the layer drains and freezes.  The reservoir is
@@ -443,6 +446,7 @@ def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
 
     check_number("yield", yield_, "(0, 1)", "sigma_Y/S")
     check_number("h", h, "(0, 100]", "l0")
+    check_number("kappa", kappa, "[10, 1e5]", "S")
     check_number("length", length, f"[{(FAR[1] + 4) * h:g}, 1e4]", "l0",
                  why=f"the far field, {FAR[1]:g} H past the gate, 4 H behind the front")
     g_x, g_z = gravity * math.sin(angle), gravity * math.cos(angle)
@@ -498,12 +502,14 @@ def supply_times(forcing: float, yield_: float, t_cut: float | None = None,
     the defaults from its steady wall's shear rate (see STEADY_STRAIN)."""
     from natmetric.studies.plane import steady_shear_rate
 
+    if t_cut is not None:
+        check_number("t_cut", t_cut, "> 0", "tau0")
     if t_cut is None:
         rate = float(steady_shear_rate(forcing, yield_))
         t_cut = CUT_STEP * math.ceil(STEADY_STRAIN / rate / CUT_STEP)
     t_end = RUN_CUTS * t_cut if t_end is None else t_end
     check_number("t_end", t_end, "> 0", "tau0")
-    t_cut = check_number("t_cut", t_cut, f"(0, {t_end:g})", "tau0", why="before t_end")
+    t_cut = check_number("t_cut", t_cut, f"(0, {float(t_end)!r})", "tau0", why="before t_end")
     return t_cut, t_end
 
 

@@ -149,6 +149,12 @@ def _fed_cases(cells: int, t_end: float | None, yields, xs) -> list[dict]:
         for x in xs:
             forcing = round(x * y, 12)
             t_cut, end = supply_times(forcing, y, None, t_end)
+            step = end / 100  # the run's output times: t_cut must be one of them
+            if abs(t_cut / step - round(t_cut / step)) > 1e-9:
+                raise NatmetricInputError(f"t_end = {end:g}: the case sigma_Y/S = {y:g}, x = "
+                                          f"{x:g} is cut at t = {t_cut:g}, not one of its "
+                                          f"output times (multiples of t_end/100 = {step:g})",
+                                          ("t_end",))  # fmt: skip
             gravity = forcing / (FED["h"] * math.sin(FED["angle"]))
             jobs.append({"history": "supply-cut", "yield": y, "x": x, "forcing": forcing,
                          **FED, "gravity": gravity, "t_cut": t_cut, "t_end": end,

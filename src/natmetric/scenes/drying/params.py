@@ -12,7 +12,7 @@ RELEASE = {
     "gravity": Param(0.629, "S/l0", "(0, 10]", "the weight per unit volume rho g"),
     "angle": Param(0.2, "rad", "(0, 1.5]", "the incline's angle to the horizontal"),
     "yield": Param(0.05, "sigma_Y/S", "(0, 1)", "yield stress"),
-    "kappa": Param(800.0, "S", "[10, 1e5]", "the bulk modulus (the paste nearly "
+    "kappa": Param(400.0, "S", "[10, 1e5]", "the bulk modulus (the paste nearly "
                                             "incompressible: kappa >> S)"),
     "slip": Param(0.0625, "l0", "[0, 10]", "the wall's slip length (Navier, kinematic)"),
     "t_end": Param(6000.0, "tau0", "> 0", "end of the run"),

@@ -101,8 +101,9 @@ class Experiment:
 HISTORIES = ("slope", "shake", "supply-cut")
 #: grid cells across a fed layer: a prediction in minutes per material, the deposit's
 #: memory within some 10 % of the 16 cells' (its far field then says the wall is not
-#: resolved: 25 % low)
-FED_CELLS = 8
+#: resolved: 25 % low at kappa = 800 S); and the layer past the gate, at least the
+#: 14 H the far field needs
+FED_CELLS, FED_LENGTH = 8, 70.0
 
 
 def _positive(name: str, v, unit: str) -> None:
@@ -136,7 +137,7 @@ def _fed(material: Material, exp: Experiment) -> dict:
     where that is shorter (natmetric.scenes.drying.deposit.supply_times: a longer supply
     makes a longer deposit with the same far field, at a cost that grows as its square);
     its deposit's residual tension and, with a drying, its cracks along x."""
-    from natmetric.scenes.drying.deposit import dry_deposit, supply_cut, supply_times
+    from natmetric.scenes.drying.deposit import FAR, dry_deposit, supply_cut, supply_times
     from natmetric.studies.lubrication import STRESS_LIMIT
     from natmetric.studies.plane import shear_yield_stress
 
@@ -149,7 +150,8 @@ def _fed(material: Material, exp: Experiment) -> dict:
     flows = shear_yield_stress(material.yield_) < forcing < STRESS_LIMIT
     steady = supply_times(forcing, material.yield_)[0] if flows else math.inf
     t_cut = min(exp.duration / tau0, steady)  # supply_cut refuses a layer that cannot flow
-    dep = supply_cut(h, gravity, theta, material.yield_, t_cut=t_cut, cells=FED_CELLS)
+    dep = supply_cut(h, gravity, theta, material.yield_, t_cut=t_cut, cells=FED_CELLS,
+                     length=max(FED_LENGTH, (FAR[1] + 4) * h))  # fmt: skip
     s = dep.summary()
     out = {"h": h, "forcing": forcing, "yield": material.yield_, "t_cut": t_cut,
            "t_cut_s": t_cut * tau0, "status": s["status"], "regime": s["regime"]}  # fmt: skip

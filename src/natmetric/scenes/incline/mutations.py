@@ -42,8 +42,8 @@ MUTATIONS = (
     {
         "key": "mpm-supply-adds-to-the-flow",
         "path": "src/natmetric/generated/incline_kernel.py",
-        "old": "gv[i, j, 0] = drive[j]",
-        "new": "gv[i, j, 0] += drive[j]",
+        "old": "gv[i, j, 0] = f * drive[j]",
+        "new": "gv[i, j, 0] += f * drive[j]",
         "reason": "a supply's reservoir driven at the profile on top of its own flow under "
                   "gravity: it feeds more than the steady layer's flux",
         "tests": ("tests/studies/test_plane_inflow.py",),
