@@ -260,7 +260,7 @@ def test_a_fed_layer_that_cannot_be_run_is_refused():
     with pytest.raises(NatmetricInputError, match="length"):
         supply_cut(length=10.0)  # the far field 6 H past the gate outside the layer
     with pytest.raises(NatmetricInputError, match="t_cut"):
-        supply_cut(t_cut=2000.0)
+        supply_cut(t_cut=2000.0, t_end=1000.0)  # after the end
     with pytest.raises(NatmetricInputError, match="wall stress"):
         supply_cut(gravity=0.1)  # below its yield stress: it never flows
 

@@ -263,19 +263,25 @@ def add_commands(sub) -> None:
         tables = [(h, t[name]) for h, t in (("release", RELEASE), ("supply-cut", SUPPLY))
                   if name in t]  # fmt: skip
         units = "" if tables[0][1].units in ("-", "1", "") else f", {tables[0][1].units}"
-        if len({p.doc for _, p in tables}) == 1:
-            text = f"{tables[0][1].doc}{units} (default: " + ", ".join(
+
+        def where(p) -> str:
+            valid = p.valid.strip()
+            return f", {'in ' if valid[:1] in '[(' else ''}{valid}"
+
+        if len({(p.doc, p.valid) for _, p in tables}) == 1:
+            text = f"{tables[0][1].doc}{units}{where(tables[0][1])} (default: " + ", ".join(
                 f"{h} {p.default:g}" for h, p in tables) + ")"
         else:
-            text = "; ".join(f"{h}: {p.doc}{units} (default {p.default:g})" for h, p in tables)
+            text = "; ".join(f"{h}: {p.doc}{units}{where(p)} (default {p.default:g})"
+                             for h, p in tables)  # fmt: skip
         if name == "t_end":
             text += "; supply-cut: 10 t_cut"
         dp.add_argument(f"--{name.replace('_', '-')}", dest="yield_" if name == "yield" else name,
                         type=float, default=None, help=text)  # fmt: skip
     dp.add_argument("--t-cut", type=float, default=None,
-                    help="supply-cut: when the supply is cut, tau0, a multiple of "
-                         "t_end/samples (default: once the wall has sheared 43 at its steady "
-                         "rate, rounded up to 10: 100 for the defaults)")  # fmt: skip
+                    help="supply-cut: when the supply is cut, tau0, > 0, before t_end and a "
+                         "multiple of t_end/samples (default: once the wall has sheared 43 at "
+                         "its steady rate, rounded up to 10: 100 for the defaults)")  # fmt: skip
     runs = {k: [f"{h} {v[k]:g}" for h, v in DEPOSIT_RUNS.items()] for k in range(3)}
     dp.add_argument("--cells", type=int, default=None,
                     help="grid cells across the thickness, in [4, 256] (default: "

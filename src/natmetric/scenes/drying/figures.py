@@ -140,5 +140,11 @@ def deposit(dep, cracks=None, ax=None):
     low.set_xlim(top.get_xlim())
     low.set_xlabel(r"position along the incline $x$ [$l_0$]")
     low.set_ylabel(r"$\alpha = -\log b_{zz}$ [1]")
-    low.legend(fontsize=7)
+    if dep.history == "release":
+        low.legend(fontsize=7)
+    else:  # a long deposit's alpha fills the width: the legend above it, in a row
+        finite = np.concatenate([np.ravel(v)[np.isfinite(np.ravel(v))]
+                                 for v in (dep.alpha_max, dep.alpha_wall, [off or 0.0])])
+        low.set_ylim(min(0.0, float(finite.min())), 1.45 * float(finite.max()))
+        low.legend(fontsize=7, loc="upper center", ncol=3)
     return fig
