@@ -85,7 +85,8 @@ def test_the_fit_a_fit_returns_is_what_predict_takes(hb_fit):
 def test_a_missing_angle_is_said_to_be_required_not_zero(capsys):
     with pytest.raises(NatmetricInputError, match="angle is required for the slope history"):
         Experiment("slope", thickness=0.01, density=1500, duration=1)
-    with pytest.raises(NatmetricInputError, match="angle applies to the slope history"):
+    with pytest.raises(NatmetricInputError,
+                       match="angle applies to the slope or supply-cut history"):
         Experiment("shake", thickness=0.01, density=1500, duration=1, amplitude=0.005,
                    frequency=4, angle=10)  # fmt: skip
     args = ["predict", "no.json", "--history", "slope", "--thickness", "0.01", "--density",
