@@ -88,6 +88,13 @@ def run_layer2d(h: float = 5.0, forcing: float = 0.6, yield_: float = 0.3,
     sc = declared("layer2d")
     vals = sc.values({"h": h, "width": h / cells * columns, "forcing": forcing, "yield": yield_,
                       "t_star": t_star, "kappa": kappa, "t_end": t_end})  # fmt: skip
+    if not t_end > t_star:  # Fig. E reads the forced state over T*/2-3T*/4, the residual after T*
+        from natmetric.errors import NatmetricInputError
+
+        raise NatmetricInputError(
+            f"the run must end after the forcing's switch-off: t_end = {t_end:g} tau0 is not "
+            f"after t_star = {t_star:g} tau0 (the residual state is read after it)",
+            ("t_end", "t_star"))
     samples = round(t_end)  # one sample per tau0: the forcing window holds 25 or more
     r = run_plane(sc, vals, t_end, cells=cells, samples=samples, committed=committed)
     t = r.times
