@@ -3,6 +3,7 @@ against hand-made states, the shallow-layer theory and the switch-off, and its d
 x by x."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -237,6 +238,11 @@ def test_a_fed_layer_far_from_its_ends_is_the_steady_column_and_drains_after_the
     h_f = shear_yield_stress(0.3) / fed.g_x
     assert far["yield_thickness"] == pytest.approx(h_f)
     assert h_f < far["frozen_thickness"] < 0.9 * fed.h0
+    # the far window 100 tau0 after the cut: thinning, as the kinematic drain's fan says
+    # (measured 3.40 against 3.28 on these 8 cells)
+    assert h_f < far["drain_far_thickness"] < far["thickness"]
+    assert far["frozen_far_thickness"] == pytest.approx(far["drain_far_thickness"], rel=0.1)
+    assert far["frozen_far_error"] == pytest.approx(far["frozen_far_thickness"] / h_f - 1)
     summary = fed.summary()
     assert summary["history"] == "supply-cut" and "lubrication" not in summary
     assert summary["forcing_ratio"] == pytest.approx(2.0, rel=1e-3)
@@ -263,6 +269,100 @@ def test_a_fed_layer_that_cannot_be_run_is_refused():
         supply_cut(t_cut=2000.0, t_end=1000.0)  # after the end
     with pytest.raises(NatmetricInputError, match="wall stress"):
         supply_cut(gravity=0.1)  # below its yield stress: it never flows
+
+
+@pytest.mark.parametrize("crowd", [False, True])
+def test_the_walls_traction_is_the_first_cells_stress_weighted_by_wall_share(crowd):
+    """One step of the solver's transfers (p2g, then the wall's fold in grid_update) from
+    rest under a uniform shear stress: the x-momentum the grid gains is the wall's
+    traction, -dt sum V tau_xz wall_share(z)/dx, to rounding, whether the first cell's
+    points lie on the solver's lattice (the quadrature 1: the wall takes the paste's own
+    stress) or crowd toward the wall (more)."""
+    from natmetric.declaration.registry import committed_kernel, declared
+    from natmetric.numerics.mpm import GHOST
+    from natmetric.scenes.drying.deposit import wall_share
+    from natmetric.studies.plane import _particles
+
+    sc = declared("layer2d")
+    vals = sc.values({"h": 1.0, "width": 2.0, "forcing": 0.0, "yield": 0.3, "t_star": 10.0,
+                      "kappa": 200.0, "t_end": 1.0})  # fmt: skip
+    kernel = committed_kernel(sc).module
+    P, G, _, _, dx, _, _ = _particles(kernel, sc, vals, 4, (1.0, 0.5))
+    s = 0.2  # uniform simple shear, det b = 1
+    P.q[:, 0] = P.q[:, 1] = math.sqrt(1 + s * s)
+    P.q[:, 2] = s
+    if crowd:  # the first cell's points pressed toward the wall, unevenly
+        first = P.x[:, 1] < dx
+        P.x[first, 1] = np.random.default_rng(1).uniform(0.0, 0.5 * dx, first.sum())
+    dt = 1e-3
+    kernel.p2g(P, G, dt)
+    kernel.grid_update(G, dt, 0.0, 0.0, 0.0)
+    impulse = float(G.nodes[0][:, GHOST:, 0].sum())
+    sxz = kernel.deviatoric_stress(P.q[0, 0], P.q[0, 1], P.q[0, 2])[1]
+    share = wall_share(P.x[:, 1], dx)
+    assert impulse == pytest.approx(-dt * float(np.sum(P.V * sxz * share)) / dx, rel=1e-12)
+    quadrature = float(np.sum(P.V * share)) / (dx * 2.0)  # over the period, 2 l0
+    expected = pytest.approx(1.63, abs=0.01) if crowd else pytest.approx(1.0, rel=1e-12)
+    assert quadrature == expected
+
+
+def test_a_deposit_says_where_its_points_crowd_the_wall_and_the_grid_holds_it():
+    """along_x's wall_quadrature: 1 on the solver's lattice of points, the crowding's factor
+    where the first cell holds more points than its area (and their weight lies near the
+    wall), and Deposit.wall names where it passes CROWDED."""
+    from natmetric.scenes.drying.deposit import CROWDED
+
+    cell, area = 0.25, 0.125**2
+    xs = np.arange(0.0, 8.0, 0.125) + 0.0625
+    zs = np.arange(0.0, 1.0, 0.125) + 0.0625
+    X, Z = np.meshgrid(xs, zs, indexing="ij")
+    extra_x = np.arange(5.0, 7.0, 0.125) + 0.0625  # a row more, at z = cell/4, on 5 < x < 7
+    px = np.concatenate([X.ravel(), extra_x])
+    pz = np.concatenate([Z.ravel(), np.full(extra_x.size, 0.0625)])
+    b = (np.ones(px.size), np.ones(px.size), np.zeros(px.size))
+    edges = np.arange(-1.0, 9.0 + cell, cell)
+    f = along_x(px, pz, b, edges, cell, area)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    q = f["wall_quadrature"]
+    assert q[(centres > 1) & (centres < 4)] == pytest.approx(1.0)
+    # the extra row at z = cell/4 weighs 4 r (1.5 - r)^2 = 1.6875 of the lattice's 2 rows' 2
+    assert q[(centres > 5.5) & (centres < 6.5)] == pytest.approx(1.0 + 1.6875 / 2)
+    dep = SimpleNamespace(wall_quadrature=q, thickness=np.where(f["area"] > 0, 1.0, np.nan),
+                          x=centres, h0=1.0)  # fmt: skip
+    wall = Deposit.wall(dep)
+    # bins of one cell, each joined with its neighbours: the crowding seen a bin wider
+    assert wall["crowded"] == CROWDED
+    assert 4.8 < wall["crowded_from"] < 5.0 and 7.0 < wall["crowded_to"] < 7.2
+    assert wall["crowded_fraction"] == pytest.approx(2.25 / 8.0, abs=0.04)
+
+
+def test_the_drain_after_a_cut_is_the_kinematic_waves_centred_fan():
+    """drain: the far window's thickness where dq/dh = (x - gate)/(t - t_cut) (the fan of
+    the cut at the gate), the far field's thickness where the fan has not arrived, and
+    down to H_f as 1/t; not the front's speed q/h, which would thin it sooner."""
+    from natmetric.scenes.drying.deposit import drain
+    from natmetric.studies.lubrication import ShallowLayer
+
+    layer = ShallowLayer(0.12, 0.12 / math.tan(0.3), 0.3)
+    h_f = shear_yield_stress(0.3) / 0.12
+
+    def fan(xi: float, t: float) -> float:
+        far = {"gate": 10.0, "window": [10.0 + xi, 10.0 + xi], "thickness": 5.0,
+               "yield_thickness": h_f}  # fmt: skip
+        run = SimpleNamespace(times=np.array([0.0, 100.0, t]), reached=3)
+        out = drain(SimpleNamespace(run=run, far_field=far), layer, 100.0)
+        assert out["drain_far_error"] == pytest.approx(out["drain_far_thickness"] / h_f - 1)
+        return out["drain_far_thickness"]
+
+    h = fan(30.0, 1000.0)
+    dh = 1e-4 * h
+    speed = (layer.flux(h + dh, 0.12)[0] - layer.flux(h - dh, 0.12)[0]) / (2 * dh)
+    assert speed == pytest.approx(30.0 / 900.0, rel=1e-3)
+    assert layer.flux(h, 0.12)[0] / h < 0.5 * speed  # the front's speed is not the wave's
+    assert 1.02 * h_f < h < 1.06 * h_f
+    assert fan(1e4, 1000.0) == pytest.approx(5.0)  # beyond the fan: the far field as fed
+    late = fan(30.0, 2900.0)  # near H_f, c grows as h - H_f: the excess falls as 1/t
+    assert (late - h_f) == pytest.approx((h - h_f) * 900.0 / 2800.0, rel=0.15)
 
 
 def test_the_fed_profile_is_the_weakly_compressed_steady_layer():

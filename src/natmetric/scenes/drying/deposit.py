@@ -52,6 +52,8 @@ EDGE = 0.01
 #: the shallow-layer theory's cells, a fraction of H0 (the incline's H0/8 moved its
 #: layers by 2e-5 H_f when halved)
 THEORY_CELL = 1 / 16
+#: the wall's quadrature beyond which a deposit's thickness is the grid's (:meth:`Deposit.wall`)
+CROWDED = 1.1
 #: the bins (of one grid cell) over which each bin's fields are averaged
 SPAN = 3
 #: columns dried at most (every k-th bin beyond)
@@ -90,6 +92,10 @@ class Deposit:
     #: its ends against the uniform layer, before the cut and frozen; see :func:`supply_cut`)
     history: str = "release"
     far_field: dict = field(default_factory=dict)
+    #: [m] how much of its stress the paste at the wall hands the solver's wall, 1 where
+    #: its material points fill the first grid cell evenly (:func:`wall_share`); see
+    #: :meth:`wall`
+    wall_quadrature: np.ndarray | None = None
 
     @property
     def extent(self) -> tuple[float, float]:
@@ -135,6 +141,29 @@ class Deposit:
                 out["alpha_max_over_switch_off"] = out["alpha_max"]["mean"] / off
         return out
 
+    def wall(self) -> dict:
+        """Where the solver's wall holds more than the paste's stress.  The wall's traction
+        is the first grid cell's material points' shear stress weighted by
+        :func:`wall_share`; where the points crowd into that cell (a rolling front lays
+        the paste of its top on the wall, more points than the cell's area holds), the
+        weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
+        layer that much thicker than H_f = tau_Y/(rho G_x): the frozen thickness there is
+        the grid's, not the model's.  The mean and largest quadrature over the deposit
+        (thicker than EDGE H0), and the fraction and extent of it beyond CROWDED."""
+        if self.wall_quadrature is None:
+            return {}
+        inside = np.nan_to_num(self.thickness) > EDGE * self.h0
+        q = self.wall_quadrature[inside]
+        x = self.x[inside]
+        ok = np.isfinite(q)
+        if not ok.any():
+            return {}
+        crowded = ok & (q > CROWDED)
+        return {"quadrature_mean": float(q[ok].mean()), "quadrature_max": float(q[ok].max()),
+                "crowded": CROWDED, "crowded_fraction": float(crowded.sum() / ok.sum()),
+                "crowded_from": float(x[crowded].min()) if crowded.any() else None,
+                "crowded_to": float(x[crowded].max()) if crowded.any() else None}  # fmt: skip
+
     def to_dataset(self, cracks: DepositCracks | None = None):
         """The deposit as a CF-1.10 xarray Dataset on x: its fields, the theory's
         thickness and, with ``cracks``, the crack normal and onset of each dried x (on
@@ -143,7 +172,8 @@ class Deposit:
 
         from natmetric.studies.dataset import finish, info, provenance, results
 
-        names = ("thickness", "theory", "alpha_wall", "alpha_max", "tension_wall", "tension")
+        names = ("thickness", "theory", "alpha_wall", "alpha_max", "tension_wall", "tension",
+                 "wall_quadrature")
         data = {name: ("x", np.asarray(getattr(self, name), dtype=float), info(name, INFO))
                 for name in names if name != "theory" or self.history == "release"}  # fmt: skip
         coords = {"x": ("x", self.x, info("x", INFO))}
@@ -190,7 +220,8 @@ class Deposit:
                       "final_speed": float(self.run.max_speed[k]),
                       "front_creep": _creep(self.fronts, self.run.times, self.length),
                       **reference,
-                      "memory": self.memory(), "switch_off": self.switch_off,
+                      "memory": self.memory(), "wall": self.wall(),
+                      "switch_off": self.switch_off,
                       "run": {n: run[n] for n in ("cells", "particles", "steps", "area_drift",
                                                   "max_j_error", "energy_residual",
                                                   "wall_seconds")}})  # fmt: skip
@@ -257,9 +288,24 @@ def along_x(x: np.ndarray, z: np.ndarray, b: tuple, edges: np.ndarray, cell: flo
     wall = count[:, 0] > 0
     alpha_wall = np.where(wall, alpha[:, 0], np.nan)
     tension_wall = np.where(wall, mean[:, 0, 0] - mean[:, 0, 1], np.nan)
+    share = wall_share(pz, cell)
+    quadrature = (_binned((m, 1), (i, np.zeros_like(i)), share)[:, 0] * area
+                  / (SPAN * (edges[1] - edges[0]) * cell))  # fmt: skip
     return {"area": per_bin * area / (edges[1] - edges[0]), "alpha_wall": alpha_wall,
             "alpha_max": alpha_max, "tension_wall": tension_wall, "tension": tension,
+            "wall_quadrature": np.where(some, quadrature, np.nan),
             "rows": mean, "count": count, "z": (np.arange(rows) + 0.5) * cell}  # fmt: skip
+
+
+def wall_share(z: np.ndarray, cell: float) -> np.ndarray:
+    """The share of a material point's shear stress that the solver's wall takes as its
+    traction, per unit of the point's area over the grid cell (natmetric.numerics.mpm: the
+    ghost row at -cell/2, folded as the odd image onto the first row, holds the B-spline
+    weight w = (1.5 - r)^2 / 2 at r = z/cell + 1/2 and the moment (z + cell/2) w):
+    4 r (1.5 - r)^2 over the first cell, none above it.  Its integral over the first cell
+    is the cell, so that paste that fills the cell evenly hands the wall its own stress."""
+    r = np.clip(np.asarray(z, dtype=float) / cell + 0.5, 0.5, 1.5)
+    return 4.0 * r * (1.5 - r) ** 2
 
 
 def _binned(shape: tuple[int, int], at: tuple, values: np.ndarray) -> np.ndarray:
@@ -381,6 +427,7 @@ def _deposit(run, h: float, length: float, yield_: float, g_x: float, **more) ->
                    alpha_wall=fields["alpha_wall"], alpha_max=fields["alpha_max"],
                    tension_wall=fields["tension_wall"], tension=fields["tension"],
                    fronts=fronts, switch_off=switch_off(h, g_x * h, yield_), regime=regime,
+                   wall_quadrature=fields["wall_quadrature"],
                    columns={n: fields[n] for n in ("rows", "count", "z")}, **more)  # fmt: skip
 
 
@@ -470,6 +517,7 @@ def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
                                   profile=profile))  # fmt: skip
     dep = _deposit(run, h, gate + length, yield_, g_x, history="supply-cut")
     dep.far_field = far_field(dep, gate, t_cut, kappa)
+    dep.far_field.update(drain(dep, ShallowLayer(g_x, g_z, yield_), t_cut))
     return dep
 
 
@@ -520,8 +568,9 @@ def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
     (-log sqrt(1 - s_w^2), s_w = rho G_x H), the registered ``slope`` column started up
     the same way (forced from rest, at t_cut) and the periodic 2-D layer (``layer2d``) on
     the same grid (``grid_resolves_wall`` when that is within WALL_RESOLVED of the
-    column); once frozen, the mean thickness from FAR[0] H to FAR[1] H past the
-    deposit's tail (DRAINED) against the yield thickness H_f = tau_Y/(rho G_x)."""
+    column); once frozen, the mean thickness from DRAINED[0] H to DRAINED[1] H past the
+    deposit's tail and over the same window past the gate, against the yield
+    thickness H_f = tau_Y/(rho G_x)."""
     from natmetric.declaration.registry import declared
     from natmetric.studies.plane import run_plane, wall_value, wall_values
     from natmetric.studies.run import run as run_column
@@ -557,10 +606,45 @@ def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
     inside = (dep.x >= tail + DRAINED[0] * h) & (dep.x <= tail + DRAINED[1] * h)
     frozen = float(np.nanmean(dep.thickness[inside])) if inside.any() else math.nan
     h_f = shear_yield_stress(dep.yield_) / dep.g_x
+    there = (dep.x >= lo) & (dep.x <= hi)
+    frozen_far = float(np.nanmean(dep.thickness[there])) if there.any() else math.nan
+
+    def quadrature(where: np.ndarray) -> float:
+        q = dep.wall_quadrature[where] if dep.wall_quadrature is not None else []
+        return float(np.nanmean(q)) if np.isfinite(q).any() else math.nan
+
     out.update({"frozen_window": [tail + DRAINED[0] * h, tail + DRAINED[1] * h],
                 "frozen_thickness": frozen, "yield_thickness": h_f,
-                "frozen_thickness_error": frozen / h_f - 1})  # fmt: skip
+                "frozen_thickness_error": frozen / h_f - 1,
+                "frozen_quadrature": quadrature(inside),
+                "frozen_far_thickness": frozen_far,
+                "frozen_far_error": frozen_far / h_f - 1,
+                "frozen_far_quadrature": quadrature(there)})  # fmt: skip
     return out
+
+
+def drain(dep: Deposit, layer, t_cut: float) -> dict:
+    """The far field's drain after the cut by the kinematic wave of the shallow-layer
+    theory (``layer``, a natmetric.studies.lubrication.ShallowLayer): the layer drains
+    from its free upstream end, and where its thickness varies slowly (h_x << G_x/G_z)
+    h_t + c(h) h_x = 0 with c = dq/dh at the slope's drive G_x (Whitham 1974, Linear and
+    Nonlinear Waves, ch. 2).  The cut at the gate at t_cut starts a centred fan,
+    c(h) = (x - gate)/(t - t_cut), from the far field's thickness down to H_f, where c
+    falls to zero: a point L past the gate comes down to H_f only as L/t.  It gives the
+    mean thickness over the far window at the run's last sample (``drain_far_thickness``,
+    against H_f): how far the run's far field should have thinned by its end."""
+    r, far = dep.run, dep.far_field
+    k = r.reached - 1
+    if "window" not in far or r.times[k] <= t_cut:
+        return {}
+    h_f, top = far["yield_thickness"], far["thickness"]
+    heights = np.linspace(h_f, top, 2001)
+    speed = np.gradient(layer.flux(heights, layer.g_x)[0], heights)  # c(h), rising from 0
+    lo, hi = far["window"]
+    x = np.linspace(lo, hi, 201)
+    fan = np.interp((x - far["gate"]) / (r.times[k] - t_cut), speed, heights)
+    thick = float(np.mean(fan))
+    return {"drain_far_thickness": thick, "drain_far_error": thick / h_f - 1}
 
 
 #: long_name and model unit of a deposit's variables (natmetric.studies.dataset.info)
@@ -576,6 +660,9 @@ INFO = {
     "tension": ("residual tension: the largest in-plane principal tension over the depth, "
                 "the column brought to rest", "S"),
     "t_onset": ("time of the crack's onset while drying", "tau0"),
+    "wall_quadrature": ("share of the paste's shear stress at the wall that the solver's "
+                        "wall takes, 1 where the material points fill the first cell evenly",
+                        "1"),
 }  # fmt: skip
 
 

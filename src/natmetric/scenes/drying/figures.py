@@ -109,6 +109,14 @@ def deposit(dep, cracks=None, ax=None):
     else:
         top.axhline(dep.far_field["yield_thickness"], color="k", lw=0.9, ls=":",
                     label=r"yield thickness $H_f = \tau_Y/(\rho G_x)$")  # fmt: skip
+    if dep.wall_quadrature is not None:  # where the grid's wall holds more than the paste
+        from natmetric.scenes.drying.deposit import CROWDED
+
+        crowded = inside & (np.nan_to_num(dep.wall_quadrature) > CROWDED)
+        if crowded.any():
+            top.plot(x, np.where(crowded, 0.0, np.nan), color="tab:orange", lw=4,
+                     solid_capstyle="butt", clip_on=False,
+                     label="wall's grid cell crowded: thickness the grid's")  # fmt: skip
     if cracks is not None and len(cracks.x):
         lift = 0.12 * float(h.max())
         for xc, r in zip(cracks.x, cracks.results, strict=True):

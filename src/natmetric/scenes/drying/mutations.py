@@ -93,4 +93,20 @@ MUTATIONS = (
         "reason": "the deposit dried without the shear it holds (b_xz dropped before rest)",
         "tests": ('tests/scenes/drying/test_deposit.py',),
     },
+    {
+        "key": 'deposit-drain-front-speed',
+        "path": 'src/natmetric/scenes/drying/deposit.py',
+        "old": '    speed = np.gradient(layer.flux(heights, layer.g_x)[0], heights)  # c(h), rising from 0',
+        "new": '    speed = layer.flux(heights, layer.g_x)[0] / heights',
+        "reason": "the drain's fan carried at the paste's mean speed q/h, not the wave's dq/dh",
+        "tests": ('tests/scenes/drying/test_deposit.py',),
+    },
+    {
+        "key": 'deposit-wall-share',
+        "path": 'src/natmetric/scenes/drying/deposit.py',
+        "old": '    return 4.0 * r * (1.5 - r) ** 2',
+        "new": '    return 4.0 * (1.5 - r) ** 2',
+        "reason": "the wall's traction weighed without the moment arm of the ghost row",
+        "tests": ('tests/scenes/drying/test_deposit.py',),
+    },
 )
