@@ -240,9 +240,12 @@ def test_a_fed_layer_far_from_its_ends_is_the_steady_column_and_drains_after_the
     assert h_f < far["frozen_thickness"] < 0.9 * fed.h0
     # the far window 100 tau0 after the cut: thinning, as the kinematic drain's fan says
     # (measured 3.40 against 3.28 on these 8 cells)
-    assert h_f < far["drain_far_thickness"] < far["thickness"]
+    assert 1.2 * h_f < far["drain_far_thickness"] < 0.8 * far["thickness"]
     assert far["frozen_far_thickness"] == pytest.approx(far["drain_far_thickness"], rel=0.1)
-    assert far["frozen_far_error"] == pytest.approx(far["frozen_far_thickness"] / h_f - 1)
+    # the far window's wall cell is filled evenly (the crowding is the front's paste)
+    assert 0.9 < far["frozen_far_quadrature"] < 1.1
+    wall = fed.summary()["wall"]
+    assert wall["quadrature_max"] > wall["quadrature_mean"] and "crowded_patches" in wall
     summary = fed.summary()
     assert summary["history"] == "supply-cut" and "lubrication" not in summary
     assert summary["forcing_ratio"] == pytest.approx(2.0, rel=1e-3)
@@ -258,6 +261,8 @@ def test_a_fed_layers_deposit_has_its_fields_where_the_cut_left_paste(fed):
     assert np.isfinite(fed.alpha_max[inside]).all() and np.isfinite(fed.tension[inside]).all()
     ds = fed.to_dataset()
     assert ds.attrs["deposit_history"] == "supply-cut" and "theory" not in ds
+    assert ds["wall_quadrature"].dims == ("x",)
+    assert ds["far_field_frozen_far_thickness"].attrs["scale"] == "l0"
 
 
 def test_a_fed_layer_that_cannot_be_run_is_refused():
@@ -331,7 +336,7 @@ def test_a_deposit_says_where_its_points_crowd_the_wall_and_the_grid_holds_it():
                           x=centres, h0=1.0)  # fmt: skip
     wall = Deposit.wall(dep)
     # bins of one cell, each joined with its neighbours: the crowding seen a bin wider
-    assert wall["crowded"] == CROWDED
+    assert wall["crowded_patches"] == 1 and wall["quadrature_max"] > CROWDED
     assert 4.8 < wall["crowded_from"] < 5.0 and 7.0 < wall["crowded_to"] < 7.2
     assert wall["crowded_fraction"] == pytest.approx(2.25 / 8.0, abs=0.04)
 
@@ -339,7 +344,8 @@ def test_a_deposit_says_where_its_points_crowd_the_wall_and_the_grid_holds_it():
 def test_the_drain_after_a_cut_is_the_kinematic_waves_centred_fan():
     """drain: the far window's thickness where dq/dh = (x - gate)/(t - t_cut) (the fan of
     the cut at the gate), the far field's thickness where the fan has not arrived, and
-    down to H_f as 1/t; not the front's speed q/h, which would thin it sooner."""
+    down to H_f as 1/t; not at the paste's mean speed q/h < dq/dh, which would hold it
+    thicker for longer."""
     from natmetric.scenes.drying.deposit import drain
     from natmetric.studies.lubrication import ShallowLayer
 

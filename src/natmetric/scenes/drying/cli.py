@@ -193,11 +193,11 @@ def cmd_deposit(args: argparse.Namespace) -> int:
     summary = dep.summary()
     wall = summary.get("wall") or {}
     if wall.get("crowded_fraction"):
-        LOG.warning("from x = %.4g to %.4g (%.0f %% of the deposit) its material points crowd "
-                    "the wall's grid cell (the wall's quadrature up to %.3g): the wall holds "
-                    "more than the paste's stress there, and the deposit froze up to that much "
-                    "thicker than the model's yield thickness: its thickness there is the "
-                    "grid's",
+        LOG.warning("in %d patches between x = %.4g and %.4g (%.0f %% of the deposit) its "
+                    "material points crowd the wall's grid cell (the wall's quadrature up to "
+                    "%.3g): the wall holds more than the paste's stress there, and the paste "
+                    "can stand up to that much thicker than its yield thickness: its "
+                    "thickness there is the grid's", wall["crowded_patches"],
                     wall["crowded_from"], wall["crowded_to"], 100 * wall["crowded_fraction"],
                     wall["quadrature_max"])  # fmt: skip
     if drying is not None:

@@ -149,7 +149,8 @@ class Deposit:
         weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
         layer that much thicker than H_f = tau_Y/(rho G_x): the frozen thickness there is
         the grid's, not the model's.  The mean and largest quadrature over the deposit
-        (thicker than EDGE H0), and the fraction and extent of it beyond CROWDED."""
+        (thicker than EDGE H0), and the fraction of it beyond CROWDED, in how many patches
+        (runs of bins, gaps of fewer than SPAN bins joined), from where to where."""
         if self.wall_quadrature is None:
             return {}
         inside = np.nan_to_num(self.thickness) > EDGE * self.h0
@@ -159,8 +160,11 @@ class Deposit:
         if not ok.any():
             return {}
         crowded = ok & (q > CROWDED)
+        at = np.flatnonzero(crowded)  # patches: crowded bins less than SPAN apart joined
+        starts = int(1 + np.count_nonzero(np.diff(at) > SPAN)) if at.size else 0
         return {"quadrature_mean": float(q[ok].mean()), "quadrature_max": float(q[ok].max()),
                 "crowded": CROWDED, "crowded_fraction": float(crowded.sum() / ok.sum()),
+                "crowded_patches": starts,
                 "crowded_from": float(x[crowded].min()) if crowded.any() else None,
                 "crowded_to": float(x[crowded].max()) if crowded.any() else None}  # fmt: skip
 
@@ -175,7 +179,8 @@ class Deposit:
         names = ("thickness", "theory", "alpha_wall", "alpha_max", "tension_wall", "tension",
                  "wall_quadrature")
         data = {name: ("x", np.asarray(getattr(self, name), dtype=float), info(name, INFO))
-                for name in names if name != "theory" or self.history == "release"}  # fmt: skip
+                for name in names if (name != "theory" or self.history == "release")
+                and getattr(self, name) is not None}  # fmt: skip
         coords = {"x": ("x", self.x, info("x", INFO))}
         summary = self.summary()
         if cracks is not None:
@@ -303,7 +308,10 @@ def wall_share(z: np.ndarray, cell: float) -> np.ndarray:
     ghost row at -cell/2, folded as the odd image onto the first row, holds the B-spline
     weight w = (1.5 - r)^2 / 2 at r = z/cell + 1/2 and the moment (z + cell/2) w):
     4 r (1.5 - r)^2 over the first cell, none above it.  Its integral over the first cell
-    is the cell, so that paste that fills the cell evenly hands the wall its own stress."""
+    is the cell, so that paste that fills the cell evenly hands the wall its own stress.
+    It is the whole traction for points above the wall under a value condition on U (no
+    slip, or Navier slip) with the paste at rest; where the paste moves, the image flow's
+    momentum folded onto the first row adds to it."""
     r = np.clip(np.asarray(z, dtype=float) / cell + 0.5, 0.5, 1.5)
     return 4.0 * r * (1.5 - r) ** 2
 
@@ -604,14 +612,13 @@ def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
                 "thickness_error": float(np.mean(surf)) / h - 1})  # fmt: skip
     tail, _ = dep.extent
     inside = (dep.x >= tail + DRAINED[0] * h) & (dep.x <= tail + DRAINED[1] * h)
-    frozen = float(np.nanmean(dep.thickness[inside])) if inside.any() else math.nan
+    frozen = _mean(dep.thickness[inside])
     h_f = shear_yield_stress(dep.yield_) / dep.g_x
     there = (dep.x >= lo) & (dep.x <= hi)
-    frozen_far = float(np.nanmean(dep.thickness[there])) if there.any() else math.nan
+    frozen_far = _mean(dep.thickness[there])
 
     def quadrature(where: np.ndarray) -> float:
-        q = dep.wall_quadrature[where] if dep.wall_quadrature is not None else []
-        return float(np.nanmean(q)) if np.isfinite(q).any() else math.nan
+        return math.nan if dep.wall_quadrature is None else _mean(dep.wall_quadrature[where])
 
     out.update({"frozen_window": [tail + DRAINED[0] * h, tail + DRAINED[1] * h],
                 "frozen_thickness": frozen, "yield_thickness": h_f,
@@ -621,6 +628,12 @@ def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
                 "frozen_far_error": frozen_far / h_f - 1,
                 "frozen_far_quadrature": quadrature(there)})  # fmt: skip
     return out
+
+
+def _mean(values: np.ndarray) -> float:
+    """The mean of the finite ``values``, NaN where there is none."""
+    finite = values[np.isfinite(values)]
+    return float(finite.mean()) if finite.size else math.nan
 
 
 def drain(dep: Deposit, layer, t_cut: float) -> dict:
@@ -640,6 +653,8 @@ def drain(dep: Deposit, layer, t_cut: float) -> dict:
     h_f, top = far["yield_thickness"], far["thickness"]
     heights = np.linspace(h_f, top, 2001)
     speed = np.gradient(layer.flux(heights, layer.g_x)[0], heights)  # c(h), rising from 0
+    if not np.all(np.diff(speed) > 0):  # beyond the theory's STRESS_LIMIT: no fan to read
+        return {}
     lo, hi = far["window"]
     x = np.linspace(lo, hi, 201)
     fan = np.interp((x - far["gate"]) / (r.times[k] - t_cut), speed, heights)
@@ -660,6 +675,16 @@ INFO = {
     "tension": ("residual tension: the largest in-plane principal tension over the depth, "
                 "the column brought to rest", "S"),
     "t_onset": ("time of the crack's onset while drying", "tau0"),
+    "far_field_gate": ("position of the supply's gate", "l0"),
+    "far_field_t_cut": ("time the supply is cut", "tau0"),
+    "far_field_thickness": ("thickness of the far field before the cut", "l0"),
+    "far_field_frozen_thickness": ("frozen thickness past the deposit's tail", "l0"),
+    "far_field_yield_thickness": ("yield thickness tau_Y/(rho G_x)", "l0"),
+    "far_field_frozen_far_thickness": ("frozen thickness over the far field's window", "l0"),
+    "far_field_drain_far_thickness": ("thickness over the far field's window by the "
+                                      "shallow-layer theory's drain", "l0"),
+    "wall_crowded_from": ("start of the deposit where its wall's grid cell is crowded", "l0"),
+    "wall_crowded_to": ("end of the deposit where its wall's grid cell is crowded", "l0"),
     "wall_quadrature": ("share of the paste's shear stress at the wall that the solver's "
                         "wall takes, 1 where the material points fill the first cell evenly",
                         "1"),

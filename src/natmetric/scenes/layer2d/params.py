@@ -10,5 +10,5 @@ PARAMS = {
     "yield": Param(0.3, "sigma_Y/S", "[0, 1)", "yield stress"),
     "t_star": Param(100.0, "tau0", "> 0", "the forcing's switch-off time T*"),
     "kappa": Param(800.0, "S", "[10, 1e5]", "the bulk modulus (kappa >> S)"),
-    "t_end": Param(200.0, "tau0", "> 0", "end of the run"),
+    "t_end": Param(200.0, "tau0", "> 0", "end of the run, after t_star"),
 }  # fmt: skip
