@@ -726,8 +726,7 @@ def free_surface(x: np.ndarray, z: np.ndarray, bins: np.ndarray, width: float, *
     for side, inner in ends:
         sx = x[side, rows] + 0.5 * (x[side, rows] - x[inner, rows])
         top = side[-1]  # the corner: its edge
-        corner = z[top, -1] + 0.5 * (z[top, -1] - z[top, -2]) if z.shape[1] > 1 else z[top, -1]
-        sz = np.append(z[side[:-1], rows[:-1]], corner)
+        sz = np.append(z[side[:-1], rows[:-1]], top_edge(x[[top]], z[[top]])[1])
         h = np.maximum(h, _highest(sx, sz, bins, width))
     # no lower than the highest material point of a bin: a top-row label folded under the
     # paste (a front overturned and overrun) does not pull the surface down to itself

@@ -144,8 +144,8 @@ class Deposit:
     def wall(self) -> dict:
         """Where the solver's wall holds more than the paste's stress.  The wall's traction
         is the first grid cell's material points' shear stress weighted by
-        :func:`wall_share`; where the points crowd into that cell (a rolling front lays
-        the paste of its top on the wall, more points than the cell's area holds), the
+        :func:`wall_share`; where the points crowd into that cell (a front that stops on
+        the wall or rolls over it lays its paste there), the
         weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
         layer that much thicker than H_f = tau_Y/(rho G_x): the frozen thickness there is
         the grid's, not the model's.  The mean and largest quadrature over the deposit
@@ -165,8 +165,8 @@ class Deposit:
         return {"quadrature_mean": float(q[ok].mean()), "quadrature_max": float(q[ok].max()),
                 "crowded": CROWDED, "crowded_fraction": float(crowded.sum() / ok.sum()),
                 "crowded_patches": starts,
-                "crowded_from": float(x[crowded].min()) if crowded.any() else None,
-                "crowded_to": float(x[crowded].max()) if crowded.any() else None}  # fmt: skip
+                "crowded_from": float(x[at[0]]) if at.size else None,
+                "crowded_to": float(x[at[-1]]) if at.size else None}  # fmt: skip
 
     def to_dataset(self, cracks: DepositCracks | None = None):
         """The deposit as a CF-1.10 xarray Dataset on x: its fields, the theory's
