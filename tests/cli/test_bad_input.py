@@ -80,6 +80,7 @@ REFUSED = {
     "supply-cut forcing": (["deposit", "--history", "supply-cut", "--gravity", "0.1"],
                            "wall stress"),
     "deposit save suffix": (["deposit", "--save", "d.csv"], ".nc"),
+    "deposit wall traction": (["deposit", "--wall-traction", "max"], "--wall-traction"),
     "layer2d ends before the switch-off": (["layer2d", "--cells", "8", "--t-star", "100",
                                             "--t-end", "80"], "after the forcing's switch-off"),
     "deposit plot format": (["deposit", "--plot", "d.xyz"], "cannot write .xyz"),

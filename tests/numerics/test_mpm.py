@@ -65,3 +65,46 @@ def test_a_slipping_walls_value_lies_between_rest_and_the_first_rows(slip, dx):
     wall = _wall_value(1, cond, 1.0, dx)
     assert 0.0 <= wall <= 1.0
     assert wall == pytest.approx(slip / (slip + 0.5 * dx))  # U = 2 slip (1 - U)/dx
+
+
+@pytest.mark.parametrize("crowd", [False, True])
+def test_the_walls_mean_traction_counts_the_mirror_image_at_a_symmetry_line(crowd):
+    """The slump's block, mirrored about x = 0: the ghost columns' share of the wall's
+    quadrature is folded onto the real columns with the matter, so that on the solver's
+    lattice of points the wall's mean traction is the sum's column by column (the
+    quadrature 1 there too), and crowded toward the wall it is the paste's own stress:
+    the summed traction over the quadrature's."""
+    import math
+
+    from natmetric.declaration.registry import committed_kernel, declared
+    from natmetric.numerics.mpm import GHOST
+    from natmetric.studies.plane import _particles
+
+    sc = declared("slump")
+    vals = sc.values({"t_end": 1.0})
+    kernel = committed_kernel(sc).module
+    got = {}
+    for traction in ("sum", "mean"):
+        P, G, _, _, dx, _, _ = _particles(kernel, sc, vals, 4, (0.5, 0.5),
+                                          wall_traction=traction)  # fmt: skip
+        P.q[:, 0] = P.q[:, 1] = math.sqrt(1 + 0.04)
+        P.q[:, 2] = 0.2  # uniform simple shear, det b = 1
+        if crowd:
+            first = P.x[:, 1] < dx
+            P.x[first, 1] *= 0.5
+        kernel.p2g(P, G, 1e-3)
+        kernel.grid_update(G, 1e-3, 0.0, 0.0, 0.0)
+        quadrature = G.held[0][:, 1].copy()  # the mirror's folded in
+        got[traction] = G.nodes[0][GHOST + 1:, GHOST:, 0].sum(axis=1)  # the wall's, x > 0
+    q = quadrature[GHOST + 1:]
+    x = np.arange(1, len(q) + 1) * dx
+    inside = x + 1.5 * dx <= vals["width"]  # the columns whose points all lie in the block
+    assert inside.sum() == 2  # x = dx, whose points reach across the line, and 2 dx
+    if crowd:
+        assert q[inside].min() > 1.2
+    else:
+        assert np.allclose(q[inside], 1.0, rtol=1e-12, atol=0.0)
+    # the mean: the paste's own stress, the sum over the quadrature
+    assert np.allclose(got["mean"][inside], got["sum"][inside] / q[inside], rtol=1e-9,
+                       atol=0.0)  # fmt: skip
+    assert (got["sum"][inside] < 0).all()  # the wall holds the paste back

@@ -132,6 +132,27 @@ def test_a_wall_with_a_negative_slip_length_is_refused():
         wall_arrays(sc, [(0, 1, 1.0, 0.1, 0.0)])  # U + 0.1 d_U
 
 
+def test_the_walls_mean_traction_agrees_with_the_sum_on_a_uniform_layer_and_is_recorded():
+    """On the periodic layer the first cell's points stay on their rows, the quadrature
+    stays 1 to the paste's compression, and the wall's two tractions (WALL_TRACTIONS)
+    give the same flow; an unknown one is refused by name."""
+    from natmetric.declaration.registry import declared
+    from natmetric.errors import NatmetricInputError
+    from natmetric.studies.plane import run_plane, wall_values
+
+    sc = declared("layer2d")
+    vals = sc.values({"h": 0.8, "width": 0.4, "forcing": 0.2, "yield": 0.1, "t_star": 1e6,
+                      "kappa": 100.0, "t_end": 20.0})  # fmt: skip
+    runs = {t: run_plane(sc, vals, 20.0, cells=4, samples=2, committed=True,
+                         wall_traction=t) for t in ("sum", "mean")}  # fmt: skip
+    alpha = {t: float(wall_values(r.z, -np.log(r.fields["bzz"]))[-1]) for t, r in runs.items()}
+    assert alpha["sum"] > 0.02 and alpha["mean"] == pytest.approx(alpha["sum"], rel=1e-4)
+    assert runs["mean"].summary()["wall_traction"] == "mean"
+    assert runs["sum"].summary()["wall_traction"] == "sum"
+    with pytest.raises(NatmetricInputError, match="wall_traction must be one of sum, mean"):
+        run_plane(sc, vals, 20.0, cells=4, samples=2, committed=True, wall_traction="max")
+
+
 def test_a_sample_where_b_is_not_positive_definite_is_named_with_its_time_and_labels():
     shape = (3, 2, 4)  # [time, xi, zeta]; the last sample not reached (NaN)
     fields = {"bxx": np.ones(shape), "bzz": np.ones(shape), "bxz": np.zeros(shape)}

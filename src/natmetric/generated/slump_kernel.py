@@ -245,15 +245,17 @@ def _column(ii, periodic, nxper):
 def p2g(P, G, dt):
     """Scatter the particles' mass, momentum and stress to the grid (one grid per thread)."""
     xp, vp, Cp, q, Jp, mp, Vp = P.x, P.v, P.C, P.q, P.J, P.m, P.V
-    grid, geom, conf = G.nodes, G.geom, G.conf
+    grid, held, geom, conf = G.nodes, G.held, G.geom, G.conf
     n = xp.shape[0]
     dx, x_lo, kappa, zeta_b = geom[0], geom[1], geom[2], geom[3]
     periodic, nxper, nchunk = conf[0], conf[1], conf[5]
     inv = 1.0 / dx
     grid[:] = 0.0
+    held[:] = 0.0
     size = (n + nchunk - 1) // nchunk
     for c in prange(nchunk):
         g = grid[c]
+        hc = held[c]
         for p in range(c * size, min(n, (c + 1) * size)):
             bx, bz, fx, fz, wx, wz = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
             sxx, sxz, szz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])
@@ -276,8 +278,12 @@ def p2g(P, G, dt):
                     g[ii, jj, 0] += w * (m * vp[p, 0] + a11 * ox + a12 * oz)
                     g[ii, jj, 1] += w * (m * vp[p, 1] + a21 * ox + a22 * oz)
                     g[ii, jj, 2] += w * m
+                    if jj == GHOST - 1:  # the ghost row: its shear moment, the wall's traction
+                        hc[ii, 0] += w * k * sxz * oz
+                        hc[ii, 1] -= 8.0 * w * Vp[p] * J * oz * inv * inv * inv
     for c in range(1, nchunk):
         grid[0] += grid[c]
+        held[0] += held[c]
 
 
 @njit(cache=True)
@@ -314,12 +320,21 @@ def grid_update(G, dt, gx, gz, t):
     g = G.nodes[0]
     dx = geom[0]
     nx, nz = g.shape[0], g.shape[1]
+    held = G.held[0]
     if conf[4]:  # the symmetry line x = 0: the ghost columns' matter is the mirror image's
         for k in range(1, GHOST + 1):
             for j in range(nz):
                 g[GHOST + k, j, 0] -= g[GHOST - k, j, 0]
                 g[GHOST + k, j, 1] += g[GHOST - k, j, 1]
                 g[GHOST + k, j, 2] += g[GHOST - k, j, 2]
+            held[GHOST + k, 0] -= held[GHOST - k, 0]  # the wall's share of it too
+            held[GHOST + k, 1] += held[GHOST - k, 1]
+    if conf[2] == 1 and conf[7] == 1:  # U's traction the first cell's mean shear stress
+        for i in range(nx):
+            if held[i, 1] > 0.0:
+                # the real rows took the moment's other half: the fold carries the scaling
+                f = 1.0 / max(held[i, 1], 0.5)
+                g[i, GHOST - 1, 0] -= 2.0 * held[i, 0] * (1.0 - f)
     for comp in range(2):  # the wall z = 0: the ghost rows' matter is the image flow's
         kind = conf[2 + comp]
         if kind == 0:

@@ -33,8 +33,19 @@ and momentum during a step:
   its normal derivative, with the ghost rows the odd image about the wall's value: the
   B-spline field then takes the wall's value and slope at z = 0 exactly, whatever the
   rows above hold (W = 0 there keeps the paste off the wall), and its curvature over
-  the first cell is the rows' own; the symmetry line x = 0 (the other half as a mirror image,
-  folded the same way, on a column of nodes) and periodicity in x;
+  the first cell is the rows' own; the wall's traction on U under a value condition is
+  then the first cell's points' shear stress, each weighted by its share of the
+  quadrature (the transfers' own: conf[7] = 0), or, with conf[7] = 1, their mean (a
+  Shepard normalisation of that quadrature): on each node column the ghost row's shear
+  moment, which folded is sum V tau_xz 4 r (1.5 - r)^2 / dx over the first cell's points
+  (r = z/dx + 1/2), is divided by Q, the same sum of the points' areas over the cell's
+  (1 on the lattice of points), or by 1/2 where Q is less (the paste's edge, where the
+  traction goes to zero with the paste), because points crowd toward the wall where a
+  front lays its paste on it (Q up to 1.7) and would hand the wall that much more than
+  the paste's stress, a deposit then stopping that much above its yield thickness
+  (the energy budget does not count the work of that rescaling); the symmetry line x =
+  0 (the other half as a mirror image, folded the same way, on a column of nodes) and
+  periodicity in x;
 * a supply at the upstream end: the node columns upstream of a gate held at the inflow's
   velocity profile (U = u(z), W = 0; the odd image below the wall as any), brought up
   from rest over a ramp time, so that the paste there, a reservoir, is sheared at the
@@ -131,15 +142,17 @@ def _column(ii, periodic, nxper):
 def p2g(P, G, dt):
     """Scatter the particles' mass, momentum and stress to the grid (one grid per thread)."""
     xp, vp, Cp, q, Jp, mp, Vp = P.x, P.v, P.C, P.q, P.J, P.m, P.V
-    grid, geom, conf = G.nodes, G.geom, G.conf
+    grid, held, geom, conf = G.nodes, G.held, G.geom, G.conf
     n = xp.shape[0]
     dx, x_lo, kappa, zeta_b = geom[0], geom[1], geom[2], geom[3]
     periodic, nxper, nchunk = conf[0], conf[1], conf[5]
     inv = 1.0 / dx
     grid[:] = 0.0
+    held[:] = 0.0
     size = (n + nchunk - 1) // nchunk
     for c in prange(nchunk):
         g = grid[c]
+        hc = held[c]
         for p in range(c * size, min(n, (c + 1) * size)):
             bx, bz, fx, fz, wx, wz = _stencil(xp[p, 0], xp[p, 1], x_lo, inv)
             sxx, sxz, szz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])
@@ -162,8 +175,12 @@ def p2g(P, G, dt):
                     g[ii, jj, 0] += w * (m * vp[p, 0] + a11 * ox + a12 * oz)
                     g[ii, jj, 1] += w * (m * vp[p, 1] + a21 * ox + a22 * oz)
                     g[ii, jj, 2] += w * m
+                    if jj == GHOST - 1:  # the ghost row: its shear moment, the wall's traction
+                        hc[ii, 0] += w * k * sxz * oz
+                        hc[ii, 1] -= 8.0 * w * Vp[p] * J * oz * inv * inv * inv
     for c in range(1, nchunk):
         grid[0] += grid[c]
+        held[0] += held[c]
 
 
 @njit(cache=True)
@@ -200,12 +217,21 @@ def grid_update(G, dt, gx, gz, t):
     g = G.nodes[0]
     dx = geom[0]
     nx, nz = g.shape[0], g.shape[1]
+    held = G.held[0]
     if conf[4]:  # the symmetry line x = 0: the ghost columns' matter is the mirror image's
         for k in range(1, GHOST + 1):
             for j in range(nz):
                 g[GHOST + k, j, 0] -= g[GHOST - k, j, 0]
                 g[GHOST + k, j, 1] += g[GHOST - k, j, 1]
                 g[GHOST + k, j, 2] += g[GHOST - k, j, 2]
+            held[GHOST + k, 0] -= held[GHOST - k, 0]  # the wall's share of it too
+            held[GHOST + k, 1] += held[GHOST - k, 1]
+    if conf[2] == 1 and conf[7] == 1:  # U's traction the first cell's mean shear stress
+        for i in range(nx):
+            if held[i, 1] > 0.0:
+                # the real rows took the moment's other half: the fold carries the scaling
+                f = 1.0 / max(held[i, 1], 0.5)
+                g[i, GHOST - 1, 0] -= 2.0 * held[i, 0] * (1.0 - f)
     for comp in range(2):  # the wall z = 0: the ghost rows' matter is the image flow's
         kind = conf[2 + comp]
         if kind == 0:

@@ -137,14 +137,17 @@ P2G_CHUNKS = 2
 #: gradient F [n, 4] and the mass m [n] and volume V [n] at t = 0.
 PlaneParticles = namedtuple("PlaneParticles", "x v C q J F m V")
 #: Its background grid: mass and momentum per thread ``nodes`` [threads, nx, nz, 3],
-#: the node velocities ``velocity`` [nx, nz, 2], the cells' J-bar sums ``cells``
+#: per thread ``held`` [threads, nx, 2] on each node column the ghost row's shear moment
+#: and the first cell's wall quadrature Q (the wall's traction is their ratio), the node
+#: velocities ``velocity`` [nx, nz, 2], the cells' J-bar sums ``cells``
 #: [nx, nz, 2]; ``geom`` (dx, x_lo, kappa, zeta_b, cfl, j_tol, z_hi, x_hi, the supply's
 #: ramp time), ``conf``
 #: (periodic, periodic cells, the wall's kinds for U and W, symmetry, P2G_CHUNKS, the
-#: supply's node columns: 0 without one) and the wall conditions ``walls`` [2, 3] (a, c, e
+#: supply's node columns: 0 without one, the wall's traction: 0 the points' sum, 1 their
+#: mean) and the wall conditions ``walls`` [2, 3] (a, c, e
 #: of a f + c f' + e = 0 for U and W), ``wall`` [nx, 2] the wall's values of U and W at
 #: the last step, and ``drive`` [nz] the supply's U on each row of nodes.
-PlaneGrid = namedtuple("PlaneGrid", "nodes velocity cells geom conf walls wall drive")
+PlaneGrid = namedtuple("PlaneGrid", "nodes held velocity cells geom conf walls wall drive")
 #: What a 2-D run reads and records: the scene's parameters ``p``, its schedule (the
 #: index ``kind`` and parameters ``sched``), ``clock`` [t, dt], ``budget`` [work,
 #: plastic, bulk, wall, largest speed], ``report`` [particle, reason] when unresolved,

@@ -46,6 +46,12 @@ if TYPE_CHECKING:
 
 #: |J - 1| beyond which the paste is no longer nearly incompressible: unresolved
 J_TOLERANCE = 0.1
+#: how the wall's traction is taken from the first grid cell's material points: ``sum``
+#: their shear stresses each weighted by its share of the quadrature (the transfers'
+#: own), ``mean`` their Shepard mean, the paste's stress however the points lie (where a
+#: front lays its paste on the wall they crowd it, and the sum holds a deposit up to
+#: that much thicker); natmetric.numerics.mpm
+WALL_TRACTIONS = ("sum", "mean")
 #: why a run was unresolved, by natmetric.numerics.mpm's reason codes
 REASONS = {1: "|J - 1| passed the weak compressibility's tolerance (the pressure waves no "
               "longer hold the paste incompressible: raise kappa or refine)",
@@ -87,6 +93,7 @@ class PlaneRun:
     steps: int
     wall_seconds: float
     unresolved: str = ""
+    wall_traction: str = "sum"
     extra: dict = field(default_factory=dict)
 
     @property
@@ -128,6 +135,7 @@ class PlaneRun:
             "max_j_error": finite_or_none(float(np.nanmax(self.j_error))),
             "energy_residual": finite_or_none(self.energy_residual()),
             "wall_seconds": round(self.wall_seconds, 3),
+            "wall_traction": self.wall_traction,
             **self.extra,
         }
 
@@ -353,7 +361,7 @@ class Inflow:
 
 
 def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float],
-               inflow: Inflow | None = None):  # fmt: skip
+               inflow: Inflow | None = None, wall_traction: str = "sum"):  # fmt: skip
     """The material points filling the label rectangle and the grid over the reach."""
     from natmetric.numerics.mpm import GHOST
     from natmetric.numerics.problem import PlaneGrid, PlaneParticles
@@ -399,7 +407,8 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
         gate = GHOST + math.ceil((inflow.gate - x_lo) / dx - 1e-9)
         drive = np.asarray(inflow.profile((np.arange(ngz) - GHOST + 0.5) * dx), dtype=float)
     conf = np.array([int(periodic), nxper, kinds[0], kinds[1], int(bool(kernel.SYMMETRY)),
-                     P2G_CHUNKS, gate], dtype=np.int64)  # fmt: skip
+                     P2G_CHUNKS, gate, WALL_TRACTIONS.index(wall_traction)],
+                    dtype=np.int64)  # fmt: skip
     q = np.zeros((n, 3))
     q[:, 0] = q[:, 1] = 1.0
     F = np.zeros((n, 4))
@@ -407,7 +416,8 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
     V = np.full(n, sx * sz)
     parts = PlaneParticles(x=np.stack([X.ravel(), Z.ravel()], axis=1), v=np.zeros((n, 2)),
                            C=np.zeros((n, 4)), q=q, J=np.ones(n), F=F, m=V.copy(), V=V)
-    grid = PlaneGrid(nodes=np.zeros((P2G_CHUNKS, ngx, ngz, 3)), velocity=np.zeros((ngx, ngz, 2)),
+    grid = PlaneGrid(nodes=np.zeros((P2G_CHUNKS, ngx, ngz, 3)), held=np.zeros((P2G_CHUNKS, ngx, 2)),
+                     velocity=np.zeros((ngx, ngz, 2)),
                      cells=np.zeros((ngx, ngz, 2)), geom=geom, conf=conf, walls=walls,
                      wall=np.zeros((ngx, 2)), drive=drive)
     return parts, grid, xi, zeta, dx, (sx, sz), (x_lo, x_hi)
@@ -436,7 +446,7 @@ def _stretch(F: np.ndarray) -> float:
 def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int | None = None,
               reach: tuple[float, float] | None = None, samples: int = DEFAULT_SAMPLES,
               spec_text: str = "", committed: bool = False, threads: int | None = None,
-              inflow: Inflow | None = None) -> PlaneRun:  # fmt: skip
+              inflow: Inflow | None = None, wall_traction: str = "sum") -> PlaneRun:  # fmt: skip
     """Integrate a 2-D label scene from rest to ``t_end`` (see the module docstring).
 
     Parameters
@@ -460,6 +470,12 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         t_cut >= t_end): the labels taken away then hold NaN from that sample on, the
         area's drift is counted from the cut, and the energy residual is not reported
         (the supply's work is not in the budget).
+    wall_traction : str
+        How the wall's traction (no slip, or Navier slip) is taken from the material
+        points in the first grid cell: ``sum`` each point's shear stress weighted by its
+        share of the quadrature (the transfers' own; where points crowd toward the wall
+        it holds more than the paste's stress), ``mean`` their mean (the paste's stress
+        however they lie); see WALL_TRACTIONS.
     """
     from natmetric.declaration.registry import committed_kernel
     from natmetric.studies.driver import PlaneSetup, forcing_of, integrate_plane
@@ -469,6 +485,9 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
         raise NatmetricInputError(f"cells must be an integer in [{MIN_CELLS_2D}, "
                                   f"{MAX_CELLS_2D}], got {cells!r}", ("cells",))  # fmt: skip
     samples = int(check_number("samples", samples, "[2, 100000]", ""))
+    if wall_traction not in WALL_TRACTIONS:
+        raise NatmetricInputError(f"wall_traction must be one of {', '.join(WALL_TRACTIONS)}, "
+                                  f"got {wall_traction!r}", ("wall_traction",))  # fmt: skip
     H, L = vals[scene.depth], vals[scene.width]
     reach = reach or (2.0 * L, 0.5 * H)
     for k, r in enumerate(reach):
@@ -485,7 +504,7 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     times = np.linspace(0.0, t_end, samples + 1)
     cut = _cut_time(kernel, inflow, times, L)
     parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach,
-                                                            inflow)  # fmt: skip
+                                                            inflow, wall_traction)  # fmt: skip
     p_scene = np.array([vals[n] for n in scene.params], dtype=float)
     forcing, _ = forcing_of(scene, vals)
     nx, nz = len(xi), len(zeta)
@@ -574,7 +593,8 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
                     max_stretch=diag["max_stretch"], max_speed=diag["max_speed"],
                     budget=traj.budget, cells=cells, dx=dx,
                     steps=traj.steps, wall_seconds=traj.wall_seconds,
-                    unresolved=unresolved, extra=extra)  # fmt: skip
+                    unresolved=unresolved, wall_traction=wall_traction,
+                    extra=extra)  # fmt: skip
 
 
 def _cut_time(kernel, inflow: Inflow | None, times: np.ndarray, length: float) -> int | None:

@@ -276,13 +276,17 @@ def test_a_fed_layer_that_cannot_be_run_is_refused():
         supply_cut(gravity=0.1)  # below its yield stress: it never flows
 
 
+@pytest.mark.parametrize("traction", ["sum", "mean"])
 @pytest.mark.parametrize("crowd", [False, True])
-def test_the_walls_traction_is_the_first_cells_stress_weighted_by_wall_share(crowd):
+def test_the_walls_traction_is_the_first_cells_stress_summed_by_wall_share_or_its_mean(
+        crowd, traction):  # fmt: skip
     """One step of the solver's transfers (p2g, then the wall's fold in grid_update) from
     rest under a uniform shear stress: the x-momentum the grid gains is the wall's
-    traction, -dt sum V tau_xz wall_share(z)/dx, to rounding, whether the first cell's
-    points lie on the solver's lattice (the quadrature 1: the wall takes the paste's own
-    stress) or crowd toward the wall (more)."""
+    traction, to rounding.  Summed, it is -dt sum V tau_xz wall_share(z)/dx: the paste's
+    own stress over the wall's length where the first cell's points lie on the solver's
+    lattice (the quadrature 1), more where they crowd toward the wall (1.63).  Their
+    mean (the Shepard normalisation by the quadrature the kernel keeps in held[:, 1]) is
+    the paste's own stress however they lie."""
     from natmetric.declaration.registry import committed_kernel, declared
     from natmetric.numerics.mpm import GHOST
     from natmetric.scenes.drying.deposit import wall_share
@@ -292,7 +296,8 @@ def test_the_walls_traction_is_the_first_cells_stress_weighted_by_wall_share(cro
     vals = sc.values({"h": 1.0, "width": 2.0, "forcing": 0.0, "yield": 0.3, "t_star": 10.0,
                       "kappa": 200.0, "t_end": 1.0})  # fmt: skip
     kernel = committed_kernel(sc).module
-    P, G, _, _, dx, _, _ = _particles(kernel, sc, vals, 4, (1.0, 0.5))
+    P, G, _, _, dx, _, _ = _particles(kernel, sc, vals, 4, (1.0, 0.5),
+                                      wall_traction=traction)  # fmt: skip
     s = 0.2  # uniform simple shear, det b = 1
     P.q[:, 0] = P.q[:, 1] = math.sqrt(1 + s * s)
     P.q[:, 2] = s
@@ -305,8 +310,11 @@ def test_the_walls_traction_is_the_first_cells_stress_weighted_by_wall_share(cro
     impulse = float(G.nodes[0][:, GHOST:, 0].sum())
     sxz = kernel.deviatoric_stress(P.q[0, 0], P.q[0, 1], P.q[0, 2])[1]
     share = wall_share(P.x[:, 1], dx)
-    assert impulse == pytest.approx(-dt * float(np.sum(P.V * sxz * share)) / dx, rel=1e-12)
-    quadrature = float(np.sum(P.V * share)) / (dx * 2.0)  # over the period, 2 l0
+    summed = -dt * float(np.sum(P.V * sxz * share)) / dx
+    own = -dt * sxz * 2.0  # over the period, 2 l0
+    assert impulse == pytest.approx(summed if traction == "sum" else own, rel=1e-12)
+    quadrature = float(np.sum(P.V * share)) / (dx * 2.0)
+    assert float(G.held[0][:, 1].sum()) * dx / 2.0 == pytest.approx(quadrature, rel=1e-12)
     expected = pytest.approx(1.63, abs=0.01) if crowd else pytest.approx(1.0, rel=1e-12)
     assert quadrature == expected
 
@@ -390,3 +398,21 @@ def test_the_fed_profile_is_the_weakly_compressed_steady_layer():
     assert top * (1 - 5 * squeeze) < soft(np.array([5.0]))[0] < top * (1 - 2 * squeeze)
     # the top of the compressed layer lies at int J dZ = H (1 - squeeze / 2): a plug above
     assert soft(np.array([5.0 * (1 - 0.5 * squeeze)]))[0] == pytest.approx(soft(np.array([5.0]))[0])
+
+
+def test_the_command_takes_the_walls_mean_traction_and_says_so(capsys):
+    """--wall-traction reaches the solver (the run's summary names it); early on, a few
+    cells ahead of any crowding, the block runs out alike with either traction."""
+    import json
+
+    from natmetric.cli import main
+
+    fronts = {}
+    for traction in ("sum", "mean"):
+        code = main(["deposit", "--cells", "4", "--t-end", "40", "--samples", "4",
+                     "--wall-traction", traction, "--json"])  # fmt: skip
+        data = json.loads(capsys.readouterr().out)
+        assert code == 3 and data["regime"] == "moving"  # not frozen by t = 40
+        assert data["run"]["wall_traction"] == traction
+        fronts[traction] = data["lubrication"]["front"]
+    assert fronts["mean"] == pytest.approx(fronts["sum"], abs=0.25)  # within a bin

@@ -183,21 +183,24 @@ def cmd_deposit(args: argparse.Namespace) -> int:
     if args.history == "release":
         dep = release(args.h, args.length, args.gravity, args.angle, args.yield_,
                       kappa=args.kappa, slip=args.slip, t_end=args.t_end, cells=args.cells,
-                      samples=args.samples, reach=args.reach)  # fmt: skip
+                      samples=args.samples, reach=args.reach,
+                      wall_traction=args.wall_traction)  # fmt: skip
     else:
         dep = supply_cut(args.h, args.gravity, args.angle, args.yield_, length=args.length,
                          t_cut=args.t_cut, kappa=args.kappa,
                          t_end=args.t_end,
-                         cells=args.cells, samples=args.samples, reach=args.reach)  # fmt: skip
+                         cells=args.cells, samples=args.samples, reach=args.reach,
+                         wall_traction=args.wall_traction)  # fmt: skip
     cracks = None
     summary = dep.summary()
     wall = summary.get("wall") or {}
-    if wall.get("crowded_fraction"):
+    if wall.get("crowded_fraction") and args.wall_traction == "sum":
         LOG.warning("in %d patches between x = %.4g and %.4g (%.0f %% of the deposit) its "
                     "material points crowd the wall's grid cell (the wall's quadrature up to "
                     "%.3g): the wall holds more than the paste's stress there, and the paste "
                     "can stand up to that much thicker than its yield thickness: its "
-                    "thickness there is the grid's", wall["crowded_patches"],
+                    "thickness there is the grid's (--wall-traction mean takes their mean)",
+                    wall["crowded_patches"],
                     wall["crowded_from"], wall["crowded_to"], 100 * wall["crowded_fraction"],
                     wall["quadrature_max"])  # fmt: skip
     if drying is not None:
@@ -302,6 +305,11 @@ def add_commands(sub) -> None:
     dp.add_argument("--reach", type=float, default=None,
                     help="how far (l0) the grid extends beyond the paste's front, in (0, 1e4] "
                          f"(default: {', '.join(runs[2])})")  # fmt: skip
+    dp.add_argument("--wall-traction", choices=("sum", "mean"), default="sum",
+                    help="the wall's traction from the material points in its grid cell: "
+                         "sum, each weighted by its share of the quadrature (the solver's "
+                         "transfers), or mean, their mean: the paste's own stress where "
+                         "the points crowd the wall under a front (default: sum)")  # fmt: skip
     _drying_arguments(dp, until=False, required=False)
     dp.add_argument("--json", action="store_true", help="print one JSON object")
     dp.add_argument("--plot", metavar="FILE",

@@ -142,13 +142,14 @@ class Deposit:
         return out
 
     def wall(self) -> dict:
-        """Where the solver's wall holds more than the paste's stress.  The wall's traction
-        is the first grid cell's material points' shear stress weighted by
-        :func:`wall_share`; where the points crowd into that cell (a front that stops on
-        the wall or rolls over it lays its paste there), the
-        weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
+        """Where the material points crowd the solver's wall.  Its default traction (the
+        points' sum, natmetric.studies.plane.WALL_TRACTIONS) is the first grid cell's
+        points' shear stress weighted by :func:`wall_share`; where the points crowd into
+        that cell (a front that stops on the wall or rolls over it lays its paste there),
+        the weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
         layer that much thicker than H_f = tau_Y/(rho G_x): the frozen thickness there is
-        the grid's, not the model's.  The mean and largest quadrature over the deposit
+        the grid's, not the model's.  The wall's mean traction divides by that sum, and
+        the crowding no longer holds the paste.  The mean and largest quadrature over the deposit
         (thicker than EDGE H0), and the fraction of it beyond CROWDED, in how many patches
         (runs of bins, gaps of fewer than SPAN bins joined), from where to where."""
         if self.wall_quadrature is None:
@@ -229,7 +230,7 @@ class Deposit:
                       "switch_off": self.switch_off,
                       "run": {n: run[n] for n in ("cells", "particles", "steps", "area_drift",
                                                   "max_j_error", "energy_residual",
-                                                  "wall_seconds")}})  # fmt: skip
+                                                  "wall_seconds", "wall_traction")}})  # fmt: skip
 
 
 def extensional_alpha(yield_: float) -> float:
@@ -310,8 +311,9 @@ def wall_share(z: np.ndarray, cell: float) -> np.ndarray:
     4 r (1.5 - r)^2 over the first cell, none above it.  Its integral over the first cell
     is the cell, so that paste that fills the cell evenly hands the wall its own stress.
     It is the whole traction for points above the wall under a value condition on U (no
-    slip, or Navier slip) with the paste at rest; where the paste moves, the image flow's
-    momentum folded onto the first row adds to it."""
+    slip, or Navier slip) with the paste at rest, under the default wall traction (the
+    points' sum; the mean divides each node column's by its sum of these weights); where
+    the paste moves, the image flow's momentum folded onto the first row adds to it."""
     r = np.clip(np.asarray(z, dtype=float) / cell + 0.5, 0.5, 1.5)
     return 4.0 * r * (1.5 - r) ** 2
 
@@ -363,7 +365,7 @@ def switch_off(h: float, forcing: float, yield_: float, cells: int = 40) -> dict
 def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: float = 0.2,
             yield_: float = 0.05, *, kappa: float = 400.0, slip: float = 0.0625,
             t_end: float = 6000.0, cells: int = 8, samples: int = 60,
-            reach: float = 30.0) -> Deposit:  # fmt: skip
+            reach: float = 30.0, wall_traction: str = "sum") -> Deposit:  # fmt: skip
     """Release the block on the incline and report its deposit (see the module docstring);
     the defaults are the command's (natmetric.scenes.drying.params.RELEASE): a slow,
     shallow release.
@@ -380,6 +382,10 @@ def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: 
         Grid cells across H0; output times.
     reach : float
         How far (l0) the grid extends down the slope beyond the block's front.
+    wall_traction : str
+        ``sum`` or ``mean``: how the wall's traction is taken from the first grid cell's
+        material points (natmetric.studies.plane.WALL_TRACTIONS); ``mean`` keeps the
+        points that crowd the wall under the front from holding the deposit.
     """
     from natmetric.declaration.registry import declared
     from natmetric.studies.lubrication import ShallowLayer, rectangle, spread
@@ -398,7 +404,7 @@ def release(h: float = 1.0, length: float = 8.0, gravity: float = 0.629, angle: 
                                   ("gravity", "angle", "h"))  # fmt: skip
     reach = check_number("reach", reach, "(0, 1e4]", "l0")
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
-                    samples=samples, committed=True)  # fmt: skip
+                    samples=samples, committed=True, wall_traction=wall_traction)  # fmt: skip
     k = run.reached - 1
     centres = run.bins + 0.5 * run.dx
     x, h0 = rectangle(length, h, THEORY_CELL * h, reach)
@@ -460,7 +466,8 @@ WALL_RESOLVED = 0.01
 def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
                yield_: float = 0.3, *, length: float = 70.0, t_cut: float | None = None,
                kappa: float = 800.0, t_end: float | None = None, cells: int = 16,
-               samples: int = 100, reach: float = 150.0) -> Deposit:  # fmt: skip
+               samples: int = 100, reach: float = 150.0,
+               wall_traction: str = "sum") -> Deposit:  # fmt: skip
     """A layer fed at its upstream end, its supply cut, drained and frozen (see the module
     docstring); the defaults are the command's (natmetric.scenes.drying.params.SUPPLY):
     the Fig. E material, sigma_Y/S = 0.3 at the forcing ratio rho G_x H/sigma_Y = 2.
@@ -494,6 +501,8 @@ def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
         Grid cells across H; output times.
     reach : float
         How far (l0) the grid extends down the slope beyond the layer's front at t = 0.
+    wall_traction : str
+        ``sum`` or ``mean``, as :func:`release`'s (the periodic reference layer too).
     """
     from natmetric.declaration.registry import declared
     from natmetric.studies.lubrication import STRESS_LIMIT, ShallowLayer
@@ -520,7 +529,7 @@ def supply_cut(h: float = 5.0, gravity: float = 0.406, angle: float = 0.3,
                       "yield": yield_, "kappa": kappa, "slip": 0.0, "t_end": t_end})  # fmt: skip
     reach = check_number("reach", reach, "(0, 1e4]", "l0")
     run = run_plane(sc, vals, t_end, cells=cells, reach=(reach, 0.1 * h + 2 * h / cells),
-                    samples=samples, committed=True,
+                    samples=samples, committed=True, wall_traction=wall_traction,
                     inflow=Inflow(gate=gate, t_cut=t_cut, ramp=RAMP * t_cut,
                                   profile=profile))  # fmt: skip
     dep = _deposit(run, h, gate + length, yield_, g_x, history="supply-cut")
@@ -600,7 +609,8 @@ def far_field(dep: Deposit, gate: float, t_cut: float, kappa: float) -> dict:
     sc = declared("layer2d")
     vals = sc.values({"h": h, "width": h / r.cells * 8, "forcing": s_w, "yield": dep.yield_,
                       "t_star": 2 * t_cut, "kappa": kappa, "t_end": t_cut})  # fmt: skip
-    periodic = run_plane(sc, vals, t_cut, cells=r.cells, samples=2, committed=True)
+    periodic = run_plane(sc, vals, t_cut, cells=r.cells, samples=2, committed=True,
+                         wall_traction=r.wall_traction)  # fmt: skip
     plane = float(wall_values(periodic.z, -np.log(periodic.fields["bzz"]))[-1])
     surf = r.surface[cut][(r.bins >= lo) & (r.bins + r.dx <= hi)]
     out.update({"window": [lo, hi], "alpha_wall": alpha, "alpha_wall_steady": steady,

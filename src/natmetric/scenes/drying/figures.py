@@ -113,7 +113,7 @@ def deposit(dep, cracks=None, ax=None):
         from natmetric.scenes.drying.deposit import CROWDED
 
         crowded = inside & (np.nan_to_num(dep.wall_quadrature) > CROWDED)
-        if crowded.any():
+        if crowded.any() and dep.run.wall_traction == "sum":  # the mean is not held by it
             top.plot(x, np.where(crowded, 0.0, np.nan), color="tab:orange", lw=4,
                      solid_capstyle="butt", clip_on=False,
                      label="wall's grid cell crowded: thickness the grid's")  # fmt: skip

@@ -37,4 +37,13 @@ MUTATIONS = (
         "reason": "the yield stress in shear taken as sigma_Y (3 Y^2/8 too high)",
         "tests": ("tests/scenes/slump/test_slump.py",),
     },
+    {
+        "key": "mpm-wall-mean-without-its-mirror",
+        "path": "src/natmetric/generated/slump_kernel.py",
+        "old": "held[GHOST + k, 1] += held[GHOST - k, 1]",
+        "new": "held[GHOST + k, 1] += 0.0 * held[GHOST - k, 1]",
+        "reason": "the wall's quadrature next to the symmetry line without the mirror "
+                  "image's share: the mean traction there too large",
+        "tests": ("tests/numerics/test_mpm.py",),
+    },
 )
