@@ -153,6 +153,21 @@ def test_the_walls_mean_traction_agrees_with_the_sum_on_a_uniform_layer_and_is_r
         run_plane(sc, vals, 20.0, cells=4, samples=2, committed=True, wall_traction="max")
 
 
+def test_the_walls_mean_traction_is_refused_where_the_wall_does_not_hold_u(monkeypatch):
+    from natmetric.declaration.registry import declared
+    from natmetric.errors import NatmetricInputError
+    from natmetric.studies import plane
+
+    walls, kinds = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]), [2, 1]  # U free: U' = 0; W = 0
+    monkeypatch.setattr(plane, "wall_arrays", lambda scene, conditions: (walls, kinds))
+    sc = declared("layer2d")
+    vals = sc.values({"h": 0.8, "width": 0.4, "t_end": 1.0})
+    with pytest.raises(NatmetricInputError, match="'mean' needs a wall that holds U"):
+        plane.run_plane(sc, vals, 1.0, cells=4, samples=2, committed=True,
+                        wall_traction="mean")  # fmt: skip
+    assert plane.run_plane(sc, vals, 1.0, cells=4, samples=2, committed=True).status == "ok"
+
+
 def test_a_sample_where_b_is_not_positive_definite_is_named_with_its_time_and_labels():
     shape = (3, 2, 4)  # [time, xi, zeta]; the last sample not reached (NaN)
     fields = {"bxx": np.ones(shape), "bzz": np.ones(shape), "bxz": np.zeros(shape)}

@@ -492,13 +492,15 @@ def wall_power(P, G):
     over dx/2 is the length they cover, and their Kirchhoff stress over J the Cauchy
     stress, so that V J sigma = V_0 tau); zero at a wall at rest without slip.  The
     stress is that of the row at about dx/4 (first order in dx); a W condition does no
-    work (W = 0 at every wall the declarations allow)."""
+    work (W = 0 at every wall the declarations allow).  Under the wall's mean traction
+    (conf[7] = 1) each node column's share is scaled as its traction is, by 1/max(Q, 1/2)
+    (G.held of the step)."""
     xp, q, Vp = P.x, P.q, P.V
-    geom, conf, last = G.geom, G.conf, G.wall
+    geom, conf, last, held = G.geom, G.conf, G.wall, G.held[0]
     if conf[2] != 1:
         return 0.0
     dx, x_lo = geom[0], geom[1]
-    periodic, nxper = conf[0], conf[1]
+    periodic, nxper, mean = conf[0], conf[1], conf[7] == 1
     inv = 1.0 / dx
     power = 0.0
     for p in range(xp.shape[0]):
@@ -508,7 +510,10 @@ def wall_power(P, G):
         u = 0.0
         for di in range(3):
             ii = _column(bx + di, periodic, nxper)
-            u += wx[di] * last[ii, 0]
+            if mean:
+                u += wx[di] * last[ii, 0] / max(held[ii, 1], 0.5)
+            else:
+                u += wx[di] * last[ii, 0]
         sxz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])[1]
         power += sxz * u * Vp[p] * 2.0 * inv
     return power

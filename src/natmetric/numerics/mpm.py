@@ -36,14 +36,17 @@ and momentum during a step:
   the first cell is the rows' own; the wall's traction on U under a value condition is
   then the first cell's points' shear stress, each weighted by its share of the
   quadrature (the transfers' own: conf[7] = 0), or, with conf[7] = 1, their mean (a
-  Shepard normalisation of that quadrature): on each node column the ghost row's shear
-  moment, which folded is sum V tau_xz 4 r (1.5 - r)^2 / dx over the first cell's points
-  (r = z/dx + 1/2), is divided by Q, the same sum of the points' areas over the cell's
-  (1 on the lattice of points), or by 1/2 where Q is less (the paste's edge, where the
-  traction goes to zero with the paste), because points crowd toward the wall where a
-  front lays its paste on it (Q up to 1.7) and would hand the wall that much more than
-  the paste's stress, a deposit then stopping that much above its yield thickness
-  (the energy budget does not count the work of that rescaling); the symmetry line x =
+  Shepard normalisation of that quadrature): on each node column the wall's traction,
+  which folded is sum wx V tau_xz 4 r (1.5 - r)^2 / dx over the first cell's points (r =
+  z/dx + 1/2, wx their B-spline weight on the column), is divided by Q, the same sum of
+  wx V J 4 r (1.5 - r)^2 over the cell's area dx^2 (1 on the lattice of points), Q
+  floored at 1/2 (at the paste's ends, where it falls to zero with the paste; between
+  1/2 and 1 there the mean holds up to half a cell's stress more than the sum), because
+  points crowd toward the wall where a front lays its paste on it (Q up to 2 in a
+  column) and would hand the wall that much more than the paste's stress, a deposit then
+  stopping that much above its yield thickness (the energy budget counts the wall's
+  slip dissipation so rescaled, not the work of the rescaling itself); points below the
+  wall (z < 0, off the grid's first cell) are not rescaled; the symmetry line x =
   0 (the other half as a mirror image, folded the same way, on a column of nodes) and
   periodicity in x;
 * a supply at the upstream end: the node columns upstream of a gate held at the inflow's
@@ -397,13 +400,15 @@ def wall_power(P, G):
     over dx/2 is the length they cover, and their Kirchhoff stress over J the Cauchy
     stress, so that V J sigma = V_0 tau); zero at a wall at rest without slip.  The
     stress is that of the row at about dx/4 (first order in dx); a W condition does no
-    work (W = 0 at every wall the declarations allow)."""
+    work (W = 0 at every wall the declarations allow).  Under the wall's mean traction
+    (conf[7] = 1) each node column's share is scaled as its traction is, by 1/max(Q, 1/2)
+    (G.held of the step)."""
     xp, q, Vp = P.x, P.q, P.V
-    geom, conf, last = G.geom, G.conf, G.wall
+    geom, conf, last, held = G.geom, G.conf, G.wall, G.held[0]
     if conf[2] != 1:
         return 0.0
     dx, x_lo = geom[0], geom[1]
-    periodic, nxper = conf[0], conf[1]
+    periodic, nxper, mean = conf[0], conf[1], conf[7] == 1
     inv = 1.0 / dx
     power = 0.0
     for p in range(xp.shape[0]):
@@ -413,7 +418,10 @@ def wall_power(P, G):
         u = 0.0
         for di in range(3):
             ii = _column(bx + di, periodic, nxper)
-            u += wx[di] * last[ii, 0]
+            if mean:
+                u += wx[di] * last[ii, 0] / max(held[ii, 1], 0.5)
+            else:
+                u += wx[di] * last[ii, 0]
         sxz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])[1]
         power += sxz * u * Vp[p] * 2.0 * inv
     return power

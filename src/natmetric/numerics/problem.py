@@ -138,7 +138,8 @@ P2G_CHUNKS = 2
 PlaneParticles = namedtuple("PlaneParticles", "x v C q J F m V")
 #: Its background grid: mass and momentum per thread ``nodes`` [threads, nx, nz, 3],
 #: per thread ``held`` [threads, nx, 2] on each node column the ghost row's shear moment
-#: and the first cell's wall quadrature Q (the wall's traction is their ratio), the node
+#: and the first cell's wall quadrature Q (under the wall's mean traction, the traction
+#: is their ratio), the node
 #: velocities ``velocity`` [nx, nz, 2], the cells' J-bar sums ``cells``
 #: [nx, nz, 2]; ``geom`` (dx, x_lo, kappa, zeta_b, cfl, j_tol, z_hi, x_hi, the supply's
 #: ramp time), ``conf``

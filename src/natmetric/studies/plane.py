@@ -398,6 +398,10 @@ def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float,
                                   "kappa (its pressure)", ("kappa",))  # fmt: skip
     p_scene = [vals[n] for n in scene.params]
     walls, kinds = wall_arrays(scene, kernel.wall_conditions(np.array(p_scene)))
+    if wall_traction == "mean" and kinds[0] != 1:
+        raise NatmetricInputError(f"wall_traction 'mean' needs a wall that holds U (no slip, "
+                                  f"or Navier slip): {scene.name}'s does not",
+                                  ("wall_traction",))  # fmt: skip
     zeta_b = 0.25 * math.sqrt(kappa + 1.0) * dx  # damps the pressure waves at the grid scale
     ramp = 0.0 if inflow is None else inflow.ramp
     geom = np.array([dx, x_lo, kappa, zeta_b, MPM_CFL, J_TOLERANCE, z_hi, x_hi, ramp])

@@ -261,6 +261,7 @@ def test_a_fed_layers_deposit_has_its_fields_where_the_cut_left_paste(fed):
     assert np.isfinite(fed.alpha_max[inside]).all() and np.isfinite(fed.tension[inside]).all()
     ds = fed.to_dataset()
     assert ds.attrs["deposit_history"] == "supply-cut" and "theory" not in ds
+    assert ds.attrs["wall_traction"] == "sum"
     assert ds["wall_quadrature"].dims == ("x",)
     assert ds["far_field_frozen_far_thickness"].attrs["scale"] == "l0"
 
@@ -304,6 +305,8 @@ def test_the_walls_traction_is_the_first_cells_stress_summed_by_wall_share_or_it
     if crowd:  # the first cell's points pressed toward the wall, unevenly
         first = P.x[:, 1] < dx
         P.x[first, 1] = np.random.default_rng(1).uniform(0.0, 0.5 * dx, first.sum())
+    J = 0.98  # compressed: the Kirchhoff stress J sigma, the area V J
+    P.J[:] = J
     dt = 1e-3
     kernel.p2g(P, G, dt)
     kernel.grid_update(G, dt, 0.0, 0.0, 0.0)
@@ -311,10 +314,10 @@ def test_the_walls_traction_is_the_first_cells_stress_summed_by_wall_share_or_it
     sxz = kernel.deviatoric_stress(P.q[0, 0], P.q[0, 1], P.q[0, 2])[1]
     share = wall_share(P.x[:, 1], dx)
     summed = -dt * float(np.sum(P.V * sxz * share)) / dx
-    own = -dt * sxz * 2.0  # over the period, 2 l0
+    own = -dt * sxz / J * 2.0  # the Cauchy stress over the period, 2 l0
     assert impulse == pytest.approx(summed if traction == "sum" else own, rel=1e-12)
     quadrature = float(np.sum(P.V * share)) / (dx * 2.0)
-    assert float(G.held[0][:, 1].sum()) * dx / 2.0 == pytest.approx(quadrature, rel=1e-12)
+    assert float(G.held[0][:, 1].sum()) * dx / 2.0 == pytest.approx(J * quadrature, rel=1e-12)
     expected = pytest.approx(1.63, abs=0.01) if crowd else pytest.approx(1.0, rel=1e-12)
     assert quadrature == expected
 

@@ -149,8 +149,9 @@ class Deposit:
         the weights sum to ``wall_quadrature`` > 1, and paste at its yield stress holds a
         layer that much thicker than H_f = tau_Y/(rho G_x): the frozen thickness there is
         the grid's, not the model's.  The wall's mean traction divides by that sum, and
-        the crowding no longer holds the paste.  The mean and largest quadrature over the deposit
-        (thicker than EDGE H0), and the fraction of it beyond CROWDED, in how many patches
+        the wall then takes the paste's own stress, crowded or not.  The mean and largest
+        quadrature over the deposit (thicker than EDGE H0), and the fraction of it beyond
+        CROWDED, in how many patches
         (runs of bins, gaps of fewer than SPAN bins joined), from where to where."""
         if self.wall_quadrature is None:
             return {}
@@ -199,7 +200,8 @@ class Deposit:
                                   if k not in ("run", "unresolved", "history")}, INFO)  # fmt: skip
         ds = xr.Dataset({**data, **scalars}, coords=coords,
                         attrs={**provenance("deposit", dict(self.run.params)), **attrs,
-                               "deposit_history": summary["history"]})  # fmt: skip
+                               "deposit_history": summary["history"],
+                               "wall_traction": self.run.wall_traction})  # fmt: skip
         return finish(ds)
 
     def summary(self) -> dict:
