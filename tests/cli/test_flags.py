@@ -54,7 +54,7 @@ ALWAYS = {
     "layer2d": {"--t-star", "--kappa", "--t-end", "--cells", "--columns", "--fit", "--json"},
     "deposit": {"--history", "--h", "--length", "--gravity", "--angle", "--yield", "--kappa",
                 "--slip", "--t-end", "--t-cut", "--cells", "--samples", "--reach", "--json",
-                "--plot", "--save"},
+                "--plot", "--save", "--wall-traction"},
     "deposit-table": {"--out", "--cells", "--t-end", "--resume", "--overwrite", "--scheduler",
                       "--quick", "--history"},
 }  # fmt: skip

@@ -361,7 +361,7 @@ class Inflow:
 
 
 def _particles(kernel, scene: Scene, vals: dict, cells: int, reach: tuple[float, float],
-               inflow: Inflow | None = None, wall_traction: str = "sum"):  # fmt: skip
+               inflow: Inflow | None = None, *, wall_traction: str = "sum"):  # fmt: skip
     """The material points filling the label rectangle and the grid over the reach."""
     from natmetric.numerics.mpm import GHOST
     from natmetric.numerics.problem import PlaneGrid, PlaneParticles
@@ -507,8 +507,8 @@ def run_plane(scene: Scene, vals: dict, t_end: float, *, kernel=None, cells: int
     use = _threads(points, threads)
     times = np.linspace(0.0, t_end, samples + 1)
     cut = _cut_time(kernel, inflow, times, L)
-    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(kernel, scene, vals, cells, reach,
-                                                            inflow, wall_traction)  # fmt: skip
+    parts, grid, xi, zeta, dx, _, (x_lo, x_hi) = _particles(
+        kernel, scene, vals, cells, reach, inflow, wall_traction=wall_traction)
     p_scene = np.array([vals[n] for n in scene.params], dtype=float)
     forcing, _ = forcing_of(scene, vals)
     nx, nz = len(xi), len(zeta)
