@@ -141,6 +141,8 @@ COMMANDS: dict[str, Command] = {
                                      "--json"), quick=()),
     "deposit-release4-mean": Command(("natmetric", "deposit", "--cells", "4",
                                       "--wall-traction", "mean", "--json"), quick=()),
+    "deposit-release12-mean": Command(("natmetric", "deposit", "--cells", "12",
+                                       "--wall-traction", "mean", "--json"), quick=()),
     "deposit-supply-drain": Command(("natmetric", "deposit", "--history", "supply-cut",
                                      "--t-end", "3000", "--samples", "300", "--json"),
                                     quick=()),
