@@ -309,6 +309,13 @@ def _ghosts(kind, wall, v1, v2):
     return 2.0 * wall - v1, 2.0 * wall - v2
 
 
+@njit(cache=True, inline="always")
+def _wall_scale(q):
+    """The mean traction's factor on a node column whose first cell holds the wall
+    quadrature ``q``: 1/q, q floored at 1/2 (the paste's ends)."""
+    return 1.0 / max(q, 0.5)
+
+
 @njit(cache=True)
 def grid_update(G, dt, gx, gz, t):
     """Grid velocities from momentum, the body force and the boundaries at the time t;
@@ -333,7 +340,7 @@ def grid_update(G, dt, gx, gz, t):
         for i in range(nx):
             if held[i, 1] > 0.0:
                 # the real rows took the moment's other half: the fold carries the scaling
-                f = 1.0 / max(held[i, 1], 0.5)
+                f = _wall_scale(held[i, 1])
                 g[i, GHOST - 1, 0] -= 2.0 * held[i, 0] * (1.0 - f)
     for comp in range(2):  # the wall z = 0: the ghost rows' matter is the image flow's
         kind = conf[2 + comp]
@@ -501,8 +508,8 @@ def wall_power(P, G):
     stress, so that V J sigma = V_0 tau); zero at a wall at rest without slip.  The
     stress is that of the row at about dx/4 (first order in dx); a W condition does no
     work (W = 0 at every wall the declarations allow).  Under the wall's mean traction
-    (conf[7] = 1) each node column's share is scaled as its traction is, by 1/max(Q, 1/2)
-    (G.held of the step)."""
+    (conf[7] = 1) each node column's share is scaled as its traction is (_wall_scale of
+    G.held of the step)."""
     xp, q, Vp = P.x, P.q, P.V
     geom, conf, last, held = G.geom, G.conf, G.wall, G.held[0]
     if conf[2] != 1:
@@ -519,7 +526,7 @@ def wall_power(P, G):
         for di in range(3):
             ii = _column(bx + di, periodic, nxper)
             if mean:
-                u += wx[di] * last[ii, 0] / max(held[ii, 1], 0.5)
+                u += wx[di] * last[ii, 0] * _wall_scale(held[ii, 1])
             else:
                 u += wx[di] * last[ii, 0]
         sxz = deviatoric_stress(q[p, 0], q[p, 1], q[p, 2])[1]

@@ -12,6 +12,7 @@ from natmetric.numerics.windows import json_text
 from natmetric.studies.executors import jobs_arg
 from natmetric.studies.figures import plot_target, save
 from natmetric.studies.flags import Idle, declare
+from natmetric.studies.plane import WALL_TRACTIONS
 
 LOG = logging.getLogger(__name__)
 
@@ -305,7 +306,7 @@ def add_commands(sub) -> None:
     dp.add_argument("--reach", type=float, default=None,
                     help="how far (l0) the grid extends beyond the paste's front, in (0, 1e4] "
                          f"(default: {', '.join(runs[2])})")  # fmt: skip
-    dp.add_argument("--wall-traction", choices=("sum", "mean"), default="sum",
+    dp.add_argument("--wall-traction", choices=WALL_TRACTIONS, default=WALL_TRACTIONS[0],
                     help="the wall's traction from the material points in its grid cell: "
                          "sum, each weighted by its share of the quadrature (the solver's "
                          "transfers), or mean, their mean: the paste's own stress where "

@@ -112,8 +112,8 @@ MUTATIONS = (
     {
         "key": 'mpm-wall-holds-crowded-points',
         "path": 'src/natmetric/generated/layer2d_kernel.py',
-        "old": 'f = 1.0 / max(held[i, 1], 0.5)',
-        "new": 'f = 1.0',
+        "old": 'return 1.0 / max(q, 0.5)',
+        "new": 'return 1.0',
         "reason": "the wall's traction the first cell's points' sum, not their mean: points "
                   "crowded toward the wall hand it more than the paste's stress",
         "tests": ('tests/scenes/drying/test_deposit.py',),
